@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(dusk VERSION 0.1.0 DESCRIPTION "Offline asset baker and headless renderer for outdoor scenes" LANGUAGES C CXX)
+
+option(DUSK_BUILD_TESTS "Build the unit, CLI and golden tests" ON)
+option(DUSK_BUILD_RENDER "Build the OpenGL renderer" ON)
+option(DUSK_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
+option(DUSK_WERROR "Treat compiler warnings as errors" OFF)
+set(DUSK_GL_BACKEND "osmesa" CACHE STRING "Default GL backend: osmesa or egl")
+set_property(CACHE DUSK_GL_BACKEND PROPERTY STRINGS osmesa egl)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DuskWarnings)
+include(DuskEmbed)
+include(DuskDependencies)
+
+add_subdirectory(bake)
+if(DUSK_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(cli)
+
+if(DUSK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

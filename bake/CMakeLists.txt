@@ -1,0 +1,31 @@
+# dusk_core: errors, config, hashing, atomic files, logging (bake/core).
+configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bake/core/version.h @ONLY)
+
+add_library(dusk_core STATIC
+  core/atomic_file.cpp
+  core/config.cpp
+  core/error.cpp
+  core/hash.cpp
+  core/log.cpp
+  core/mesh.cpp
+  core/progress.cpp)
+target_include_directories(dusk_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(dusk_core
+  PUBLIC yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json glm::glm
+  PRIVATE PkgConfig::xxhash dusk_warnings)
+
+# dusk_bake: generators, file formats and the asset store.
+add_library(dusk_bake STATIC
+  gen/registry.cpp
+  gen/icosphere.cpp
+  io/draco_io.cpp
+  io/exr_io.cpp
+  io/gltf.cpp
+  store/recipe.cpp
+  store/store.cpp
+  store/scene.cpp)
+dusk_embed_files(TARGET dusk_bake NAME embeddedConfig FILES island.yaml=${PROJECT_SOURCE_DIR}/configs/island.yaml)
+target_link_libraries(dusk_bake
+  PUBLIC dusk_core
+  PRIVATE OpenEXR::OpenEXR
+  draco::draco Threads::Threads dusk_warnings)

@@ -1,0 +1,75 @@
+// The generator registry: every asset generator declares its name, version, parameter schema and a
+// pure function from parameters to files. The schema drives config validation (readParams), the
+// recipe's canonical parameters, and the config reference (`dusk schema --markdown`).
+//
+// A generator must be deterministic: the same parameters (seed included) give the same bytes,
+// whatever GenerateContext::jobs is, on every run.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bake/core/config.h"
+
+namespace dusk::bake {
+
+enum class ParamType { kInt, kFloat, kBool, kString, kChoice };
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::kInt;
+  nlohmann::json fallback;  // the default value
+  std::string doc;          // one line for the docs
+  std::string unit;         // "m", "texels", "" ...
+  double min = 0;           // kInt, kFloat: inclusive range
+  double max = 0;
+  std::vector<std::string> choices;  // kChoice
+};
+
+struct GenerateContext {
+  int jobs = 1;  // threads a generator may use; never changes the output
+};
+
+// Where a generator writes its files: file("drc") returns a path to write (a temp file the store
+// renames into place once every file is complete).
+class ArtifactSink {
+ public:
+  virtual ~ArtifactSink() = default;
+  virtual std::filesystem::path file(std::string_view extension) = 0;
+};
+
+using Params = nlohmann::json;
+
+struct Generator {
+  std::string name;
+  int version = 1;      // bump whenever the output bytes of any recipe change
+  std::string summary;  // one line for the docs
+  bool seeded = false;  // whether the scene seed is part of the recipe
+  std::vector<ParamSpec> params;
+  // Extensions of the files generate() writes for these params, in order.
+  std::function<std::vector<std::string>(const Params&)> outputs;
+  // Cross-parameter checks beyond the schema's ranges; throws map.error(key, ...).
+  std::function<void(const ConfigMap& map, Params&)> check;
+  std::function<void(const Params&, const GenerateContext&, ArtifactSink&)> generate;
+  // Readable base name for --export, e.g. "icosphere_l5".
+  std::function<std::string(const Params&)> exportName;
+};
+
+const std::vector<Generator>& generators();
+const Generator* findGenerator(std::string_view name);
+std::vector<std::string> generatorNames();
+
+// Reads every parameter of the schema from map (defaults for absent keys), runs the generator's
+// check, and returns the canonical parameter object. Unknown keys are left for map.finish().
+Params readParams(const Generator& generator, const ConfigMap& map);
+
+// The parameter reference of every generator as Markdown (docs/config.md embeds it) or JSON.
+std::string schemaMarkdown();
+nlohmann::json schemaJson();
+
+}  // namespace dusk::bake

@@ -1,0 +1,190 @@
+#include "bake/io/exr_io.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompressionAttribute.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMultiPartInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTestFile.h>
+#include <OpenEXR/ImfVecAttribute.h>
+#include <fmt/format.h>
+
+#include <array>
+
+#include "bake/core/atomic_file.h"
+#include "bake/core/error.h"
+
+namespace dusk::io {
+
+namespace {
+
+constexpr std::array<std::pair<const char*, Imf::Compression>, 10> kCompressions = {{
+    {"none", Imf::NO_COMPRESSION},
+    {"rle", Imf::RLE_COMPRESSION},
+    {"zips", Imf::ZIPS_COMPRESSION},
+    {"zip", Imf::ZIP_COMPRESSION},
+    {"piz", Imf::PIZ_COMPRESSION},
+    {"pxr24", Imf::PXR24_COMPRESSION},
+    {"b44", Imf::B44_COMPRESSION},
+    {"b44a", Imf::B44A_COMPRESSION},
+    {"dwaa", Imf::DWAA_COMPRESSION},
+    {"dwab", Imf::DWAB_COMPRESSION},
+}};
+
+Imf::Compression compressionFor(const std::string& name, const std::filesystem::path& path) {
+  for (const auto& [n, c] : kCompressions) {
+    if (name == n) return c;
+  }
+  throw runtimeError(fmt::format("cannot write {}: unknown EXR compression \"{}\"", path.string(), name));
+}
+
+std::string compressionName(Imf::Compression c) {
+  for (const auto& [n, value] : kCompressions) {
+    if (c == value) return n;
+  }
+  return fmt::format("unknown ({})", static_cast<int>(c));
+}
+
+const char* pixelTypeName(Imf::PixelType t) {
+  switch (t) {
+    case Imf::HALF:
+      return "half";
+    case Imf::FLOAT:
+      return "float";
+    case Imf::UINT:
+      return "uint";
+    default:
+      return "unknown";
+  }
+}
+
+std::string attributeText(const Imf::Attribute& a) {
+  if (auto* s = dynamic_cast<const Imf::StringAttribute*>(&a)) return s->value();
+  if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) return std::to_string(i->value());
+  if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) return fmt::format("{}", f->value());
+  if (auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&a)) return fmt::format("{}", d->value());
+  if (auto* v = dynamic_cast<const Imf::V2fAttribute*>(&a)) return fmt::format("({}, {})", v->value().x, v->value().y);
+  if (auto* v = dynamic_cast<const Imf::V3fAttribute*>(&a)) {
+    return fmt::format("({}, {}, {})", v->value().x, v->value().y, v->value().z);
+  }
+  return fmt::format("<{}>", a.typeName());
+}
+
+void requireExr(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw runtimeError(fmt::format("cannot read {}: no such file", path.string()));
+  if (!Imf::isOpenExrFile(path.c_str())) throw runtimeError(fmt::format("cannot read {}: not an OpenEXR file", path.string()));
+}
+
+}  // namespace
+
+void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options) {
+  const size_t nch = image.channels.size();
+  if (image.width <= 0 || image.height <= 0 || nch == 0 ||
+      image.pixels.size() != static_cast<size_t>(image.width) * image.height * nch) {
+    throw runtimeError(fmt::format("cannot write {}: inconsistent image ({}x{}, {} channels, {} values)",
+                                   path.string(), image.width, image.height, nch, image.pixels.size()));
+  }
+  Imf::Header header(image.width, image.height);
+  header.compression() = compressionFor(options.compression, path);
+  Imf::FrameBuffer frame;
+  const size_t xstride = sizeof(float) * nch;
+  const size_t ystride = xstride * static_cast<size_t>(image.width);
+  for (size_t c = 0; c < nch; ++c) {
+    header.channels().insert(image.channels[c], Imf::Channel(options.half ? Imf::HALF : Imf::FLOAT));
+    frame.insert(image.channels[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data() + c)),
+                                               xstride, ystride));
+  }
+  for (const auto& [name, value] : image.attributes) {
+    std::string full = "dusk:" + name;
+    if (const int* i = std::get_if<int>(&value)) header.insert(full, Imf::IntAttribute(*i));
+    if (const float* f = std::get_if<float>(&value)) header.insert(full, Imf::FloatAttribute(*f));
+    if (const std::string* s = std::get_if<std::string>(&value)) header.insert(full, Imf::StringAttribute(*s));
+  }
+  try {
+    Imf::OutputFile out(path.c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(image.height);
+  } catch (const std::exception& e) {
+    throw runtimeError(fmt::format("cannot write {}: {}", path.string(), e.what()));
+  }
+}
+
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options) {
+  AtomicFile file(path);
+  writeExrDirect(file.tempPath(), image, options);
+  file.commit();
+}
+
+ExrImage readExr(const std::filesystem::path& path) {
+  requireExr(path);
+  try {
+    Imf::InputFile in(path.c_str());
+    const Imf::Header& header = in.header();
+    const Imath::Box2i dw = header.dataWindow();
+    ExrImage image;
+    image.width = dw.max.x - dw.min.x + 1;
+    image.height = dw.max.y - dw.min.y + 1;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) image.channels.push_back(it.name());
+    const size_t nch = image.channels.size();
+    image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
+    Imf::FrameBuffer frame;
+    for (size_t c = 0; c < nch; ++c) {
+      frame.insert(image.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + c, dw, sizeof(float) * nch,
+                                                       sizeof(float) * nch * image.width));
+    }
+    in.setFrameBuffer(frame);
+    in.readPixels(dw.min.y, dw.max.y);
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      std::string name = it.name();
+      if (name.rfind("dusk:", 0) != 0) continue;
+      name = name.substr(5);
+      const Imf::Attribute& a = it.attribute();
+      if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name] = i->value();
+      else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name] = f->value();
+      else image.attributes[name] = attributeText(a);
+    }
+    return image;
+  } catch (const std::exception& e) {
+    throw runtimeError(fmt::format("cannot read {}: {}", path.string(), e.what()));
+  }
+}
+
+std::vector<ExrPartInfo> inspectExr(const std::filesystem::path& path) {
+  requireExr(path);
+  try {
+    Imf::MultiPartInputFile in(path.c_str());
+    std::vector<ExrPartInfo> parts;
+    for (int i = 0; i < in.parts(); ++i) {
+      const Imf::Header& h = in.header(i);
+      ExrPartInfo part;
+      if (h.hasName()) part.name = h.name();
+      const Imath::Box2i dw = h.dataWindow();
+      part.width = dw.max.x - dw.min.x + 1;
+      part.height = dw.max.y - dw.min.y + 1;
+      part.x = dw.min.x;
+      part.y = dw.min.y;
+      for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
+        part.channels.push_back(fmt::format("{} {}", it.name(), pixelTypeName(it.channel().type)));
+      }
+      part.compression = compressionName(h.compression());
+      part.tiled = h.hasTileDescription();
+      for (auto it = h.begin(); it != h.end(); ++it) {
+        std::string name = it.name();
+        if (name.rfind("dusk:", 0) == 0) part.dusk_attributes[name] = attributeText(it.attribute());
+      }
+      parts.push_back(std::move(part));
+    }
+    return parts;
+  } catch (const std::exception& e) {
+    throw runtimeError(fmt::format("cannot read {}: {}", path.string(), e.what()));
+  }
+}
+
+}  // namespace dusk::io

@@ -1,0 +1,56 @@
+// OpenEXR writing, reading and inspection (the OpenEXR library itself: OpenImageIO would cost every
+// dusk start-up a quarter of a second of library loading, which the warm-cache path cannot afford).
+//
+// writeExr writes one scanline part with the given channels, pixel type and compression, plus dusk:*
+// string/int/float attributes that record what produced it. Writing is deterministic: no
+// timestamps, host names or software versions are added. The file is written atomically.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dusk::io {
+
+using ExrAttribute = std::variant<int, float, std::string>;
+
+struct ExrImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channels;  // e.g. {"R","G","B","A"} or {"Y"}
+  std::vector<float> pixels;          // width * height * channels.size(), row-major, top row first
+  std::map<std::string, ExrAttribute> attributes;  // names without the "dusk:" prefix
+};
+
+struct ExrOptions {
+  bool half = false;                // 16-bit half floats instead of 32-bit floats
+  std::string compression = "zip";  // none, zip, zips, piz, pxr24, b44, dwaa, ...
+};
+
+// Writes image to path atomically (a temp file in the same directory, renamed when complete).
+// A runtime Error naming the file on failure.
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options = {});
+// Writes image to exactly this path (used for temp paths handed out by the asset store).
+void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options = {});
+// Reads the first part as float pixels with all its channels and its dusk:* attributes.
+ExrImage readExr(const std::filesystem::path& path);
+
+struct ExrPartInfo {
+  std::string name;
+  int width = 0;
+  int height = 0;
+  int x = 0;  // data window origin
+  int y = 0;
+  std::vector<std::string> channels;  // "R half", "Y float", ...
+  std::string compression;
+  bool tiled = false;
+  std::map<std::string, std::string> dusk_attributes;  // full name ("dusk:seed") -> value as text
+};
+
+// Every part of an EXR file; a runtime Error naming the file when it is not a readable EXR.
+std::vector<ExrPartInfo> inspectExr(const std::filesystem::path& path);
+
+}  // namespace dusk::io

@@ -1,0 +1,16 @@
+#include "bake/store/recipe.h"
+
+#include "bake/core/hash.h"
+
+namespace dusk::bake {
+
+nlohmann::json Recipe::toJson() const {
+  // nlohmann::json objects are std::map-ordered, so dump() is already key-sorted.
+  return {{"generator", generator}, {"version", generator_version}, {"params", params}};
+}
+
+std::string Recipe::canonical() const { return toJson().dump(-1, ' ', false, nlohmann::json::error_handler_t::strict); }
+
+std::string Recipe::key() const { return hashBytes(canonical()).hex(); }
+
+}  // namespace dusk::bake

@@ -1,0 +1,107 @@
+// dusk info FILE [--json]: what an EXR, Draco or glTF binary file holds.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <fstream>
+
+#include "bake/core/error.h"
+#include "bake/io/exr_io.h"
+#include "bake/io/gltf.h"
+#include "cli/commands.h"
+
+namespace dusk::cli {
+
+namespace fs = std::filesystem;
+
+void addInfoCommand(CLI::App& app, InfoOptions& options) {
+  CLI::App* cmd = app.add_subcommand("info", "describe an .exr, .drc or .glb file (resolution, channels, attributes; counts, bounds)");
+  cmd->add_option("file", options.file, "the file to describe")->required();
+}
+
+namespace {
+
+enum class Kind { kExr, kDraco, kGlb, kUnknown };
+
+Kind sniff(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw runtimeError(fmt::format("cannot read {}: {}", path.string(), std::strerror(errno)));
+  char magic[5] = {};
+  in.read(magic, 5);
+  if (in.gcount() >= 4 && static_cast<unsigned char>(magic[0]) == 0x76 && magic[1] == 0x2f &&
+      magic[2] == 0x31 && magic[3] == 0x01) {
+    return Kind::kExr;
+  }
+  if (in.gcount() >= 5 && std::string_view(magic, 5) == "DRACO") return Kind::kDraco;
+  if (in.gcount() >= 4 && std::string_view(magic, 4) == "glTF") return Kind::kGlb;
+  return Kind::kUnknown;
+}
+
+int exrInfo(const GlobalOptions& global, const fs::path& path) {
+  std::vector<io::ExrPartInfo> parts = io::inspectExr(path);
+  if (global.json) {
+    nlohmann::json jparts = nlohmann::json::array();
+    for (const auto& p : parts) {
+      jparts.push_back({{"name", p.name}, {"width", p.width}, {"height", p.height}, {"x", p.x}, {"y", p.y},
+                        {"channels", p.channels}, {"compression", p.compression}, {"tiled", p.tiled},
+                        {"attributes", p.dusk_attributes}});
+    }
+    nlohmann::json out = {{"file", path.string()}, {"format", "openexr"}, {"bytes", fs::file_size(path)}, {"parts", jparts}};
+    std::fputs((out.dump(2) + "\n").c_str(), stdout);
+    return 0;
+  }
+  std::string text = fmt::format("{}: OpenEXR, {} part{}, {}\n", path.string(), parts.size(), parts.size() == 1 ? "" : "s",
+                                 formatBytes(fs::file_size(path)));
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    text += fmt::format("part {}{}: {}x{}{}, {}, {} compression\n", i, p.name.empty() ? "" : fmt::format(" \"{}\"", p.name),
+                        p.width, p.height, (p.x || p.y) ? fmt::format(" at ({}, {})", p.x, p.y) : "",
+                        p.tiled ? "tiled" : "scanline", p.compression);
+    text += fmt::format("  channels: {}\n", fmt::join(p.channels, ", "));
+    for (const auto& [k, v] : p.dusk_attributes) text += fmt::format("  {} = {}\n", k, v);
+  }
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+int meshInfo(const GlobalOptions& global, const fs::path& path) {
+  io::MeshFileInfo info = io::inspectMeshFile(path);
+  const Bounds& b = info.bounds;
+  if (global.json) {
+    nlohmann::json out = {{"file", path.string()},
+                          {"format", info.format},
+                          {"compression", info.compression},
+                          {"bytes", fs::file_size(path)},
+                          {"vertices", info.vertices},
+                          {"faces", info.faces},
+                          {"attributes", info.attributes},
+                          {"bounds", {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}}};
+    std::fputs((out.dump(2) + "\n").c_str(), stdout);
+    return 0;
+  }
+  std::string text = fmt::format("{}: {} ({} compression), {}\n", path.string(), info.format == "glb" ? "glTF binary" : "Draco",
+                                 info.compression, formatBytes(fs::file_size(path)));
+  text += fmt::format("  vertices: {}\n  faces: {}\n  attributes: {}\n", info.vertices, info.faces, fmt::join(info.attributes, ", "));
+  text += fmt::format("  bounds: min ({:.6g}, {:.6g}, {:.6g}) max ({:.6g}, {:.6g}, {:.6g})\n", b.min.x, b.min.y, b.min.z,
+                      b.max.x, b.max.y, b.max.z);
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+int runInfo(const GlobalOptions& global, const InfoOptions& options) {
+  switch (sniff(options.file)) {
+    case Kind::kExr:
+      return exrInfo(global, options.file);
+    case Kind::kDraco:
+    case Kind::kGlb:
+      return meshInfo(global, options.file);
+    case Kind::kUnknown:
+      break;
+  }
+  throw runtimeError(fmt::format("{}: not an OpenEXR, Draco (.drc) or glTF binary (.glb) file", options.file.string()));
+}
+
+}  // namespace dusk::cli

@@ -1,0 +1,50 @@
+// The dusk subcommands. main.cpp parses the command line with CLI11, fills GlobalOptions and the
+// command's own options, and calls run*(); every failure is a dusk::Error caught in main.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dusk::cli {
+
+// Options shared by every subcommand (accepted before or after the subcommand name).
+struct GlobalOptions {
+  std::optional<std::filesystem::path> cache;  // --cache; else defaultCacheDir()
+  int jobs = 0;                                // --jobs; 0: number of cores
+  std::string progress = "auto";               // --progress auto|always|never
+  bool json = false;                           // --json: machine-readable summary on stdout only
+  bool quiet = false;                          // -q
+  bool verbose = false;                        // -v
+  int effectiveJobs() const;
+};
+
+struct BakeOptions {
+  std::optional<std::filesystem::path> scene;  // default: the embedded configs/island.yaml
+  bool force = false;
+  std::vector<std::string> only;
+  std::optional<std::filesystem::path> export_dir;
+};
+void addBakeCommand(CLI::App& app, BakeOptions& options);
+int runBake(const GlobalOptions& global, const BakeOptions& options);
+
+struct InfoOptions {
+  std::filesystem::path file;
+};
+void addInfoCommand(CLI::App& app, InfoOptions& options);
+int runInfo(const GlobalOptions& global, const InfoOptions& options);
+
+struct SchemaOptions {
+  bool markdown = false;
+};
+void addSchemaCommand(CLI::App& app, SchemaOptions& options);
+int runSchema(const GlobalOptions& global, const SchemaOptions& options);
+
+// "1.2 KiB", "3.4 MiB"; "12 ms", "1.23 s".
+std::string formatBytes(uint64_t bytes);
+std::string formatSeconds(double seconds);
+
+}  // namespace dusk::cli

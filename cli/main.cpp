@@ -1,0 +1,84 @@
+// dusk: the command line. Parses arguments (CLI11), sets up logging, runs one subcommand and maps
+// every outcome onto the documented exit codes (see ExitCode in bake/core/error.h).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <thread>
+
+#include "bake/core/error.h"
+#include "bake/core/log.h"
+#include "bake/core/version.h"
+#include "cli/commands.h"
+
+namespace dusk::cli {
+
+int GlobalOptions::effectiveJobs() const {
+  if (jobs > 0) return jobs;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+namespace {
+
+constexpr const char* kExitCodes =
+    "Exit codes:\n"
+    "  0  success\n"
+    "  1  runtime failure (I/O, GL, generator, unreadable input)\n"
+    "  2  usage or config error (nothing is written)\n"
+    "  3  a comparison found a difference (dusk diff)\n";
+
+int run(int argc, char** argv) {
+  CLI::App app{"dusk: offline asset baker and headless renderer for natural outdoor environments", "dusk"};
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", std::string("dusk ") + kVersion);
+  app.require_subcommand(1);
+  app.fallthrough();
+
+  GlobalOptions global;
+  app.add_option("--cache", global.cache, "asset cache directory (default: $DUSK_CACHE, else $XDG_CACHE_HOME/dusk, else ~/.cache/dusk)");
+  app.add_option("--jobs,-j", global.jobs, "worker threads (default: number of cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--progress", global.progress, "progress on stderr: auto (live line on a terminal, one line per item otherwise), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  app.add_flag("--json", global.json, "print a machine-readable JSON summary on stdout (and nothing else there)");
+  auto* quiet = app.add_flag("-q,--quiet", global.quiet, "errors only on stderr");
+  app.add_flag("-v,--verbose", global.verbose, "debug messages on stderr")->excludes(quiet);
+
+  BakeOptions bake;
+  addBakeCommand(app, bake);
+  InfoOptions info;
+  addInfoCommand(app, info);
+  SchemaOptions schema;
+  addSchemaCommand(app, schema);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version: printed on stdout, exit 0
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "dusk: error: %s\nRun 'dusk --help' for usage.\n", e.what());
+    return static_cast<int>(ExitCode::kUsage);
+  }
+
+  setupLogging(global.quiet ? Verbosity::kQuiet : global.verbose ? Verbosity::kVerbose : Verbosity::kNormal);
+  if (app.got_subcommand("bake")) return runBake(global, bake);
+  if (app.got_subcommand("info")) return runInfo(global, info);
+  if (app.got_subcommand("schema")) return runSchema(global, schema);
+  return static_cast<int>(ExitCode::kUsage);
+}
+
+}  // namespace
+}  // namespace dusk::cli
+
+int main(int argc, char** argv) {
+  try {
+    return dusk::cli::run(argc, argv);
+  } catch (const dusk::Error& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "dusk: error: %s\n", e.what());
+    return static_cast<int>(e.exitCode());
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "dusk: error: %s\n", e.what());
+    return static_cast<int>(dusk::ExitCode::kRuntime);
+  }
+}

@@ -1,0 +1,42 @@
+# Every dependency is a Debian 12 package, found as an imported target. scripts/deps.sh installs them.
+find_package(PkgConfig REQUIRED)
+
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include directories although
+# dusk needs no OpenCV headers; drop include directories that do not exist instead of installing
+# libopencv-dev.
+get_target_property(_dusk_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_dusk_oiio_kept)
+foreach(_dir IN LISTS _dusk_oiio_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _dusk_oiio_kept "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_dusk_oiio_kept}")
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(Imath CONFIG REQUIRED)
+# Debian 12 installs OpenColorIOConfig.cmake straight into /usr/share/cmake, where find_package
+# does not look on its own.
+if(NOT OpenColorIO_DIR AND EXISTS /usr/share/cmake/OpenColorIOConfig.cmake)
+  set(OpenColorIO_DIR /usr/share/cmake)
+endif()
+find_package(OpenColorIO CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(spdlog CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
+if(DUSK_BUILD_RENDER)
+  pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(egl REQUIRED IMPORTED_TARGET egl)
+endif()
+if(DUSK_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(DUSK_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

@@ -1,0 +1,19 @@
+# dusk default scene: a procedural island at dusk.
+#
+# This file is compiled into the `dusk` binary and used when no scene is given, so `dusk bake`
+# works from any directory. Every key is documented in docs/config.md; `dusk schema --markdown`
+# prints the generator parameter reference from the code itself.
+
+# Scene seed (integer 0..4294967295, default 1). Every seeded generator uses it unless an asset
+# sets its own `seed`. Same seed + same dusk version = byte-identical assets.
+seed: 1
+
+# Assets to bake into the cache. Each key is an asset name ([a-z][a-z0-9_]*); `generator`
+# defaults to the asset name; the other keys are that generator's parameters (all optional).
+bake:
+  # Geodesic sphere used as the sky dome: 10·4^5 + 2 = 10242 shared vertices, 20480 triangles.
+  sky_dome:
+    generator: icosphere
+    method: recursive     # recursive | frequency
+    level: 5              # 0..8 subdivisions (method recursive)
+    glb: draco            # draco | uncompressed

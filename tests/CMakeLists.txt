@@ -1,0 +1,5 @@
+add_subdirectory(unit)
+add_subdirectory(cli)
+if(DUSK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
