@@ -298,7 +298,8 @@ int64_t ConfigMap::integer(std::string_view key, int64_t lo, int64_t hi, std::op
   auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
   bool ok = isPlain(*node) && !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
   if (!ok || value < lo || value > hi) {
-    throw error(key, fmt::format("expected {}, got {}", expected, isPlain(*node) ? s : describe(*node)));
+    std::string got = ok ? s : isPlain(*node) ? fmt::format("\"{}\"", s) : describe(*node);
+    throw error(key, fmt::format("expected {}, got {}", expected, got));
   }
   return value;
 }
@@ -326,7 +327,8 @@ double ConfigMap::number(std::string_view key, double lo, double hi, std::option
     ok = ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(value);
   }
   if (!ok || value < lo || value > hi) {
-    throw error(key, fmt::format("expected {}, got {}", expected, isPlain(*node) ? s : describe(*node)));
+    std::string got = ok ? s : isPlain(*node) ? fmt::format("\"{}\"", s) : describe(*node);
+    throw error(key, fmt::format("expected {}, got {}", expected, got));
   }
   return value;
 }

@@ -15,6 +15,8 @@
 #include <OpenEXR/ImfVecAttribute.h>
 #include <fmt/format.h>
 
+#include <Imath/half.h>
+
 #include <array>
 
 #include "bake/core/atomic_file.h"
@@ -93,13 +95,18 @@ void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, co
   }
   Imf::Header header(image.width, image.height);
   header.compression() = compressionFor(options.compression, path);
+  // OpenEXR converts between pixel types only when reading, so half data is converted here.
+  std::vector<Imath::half> halves;
+  if (options.half) halves.assign(image.pixels.begin(), image.pixels.end());
+  const Imf::PixelType type = options.half ? Imf::HALF : Imf::FLOAT;
+  const size_t value_size = options.half ? sizeof(Imath::half) : sizeof(float);
+  const char* base = options.half ? reinterpret_cast<const char*>(halves.data()) : reinterpret_cast<const char*>(image.pixels.data());
   Imf::FrameBuffer frame;
-  const size_t xstride = sizeof(float) * nch;
+  const size_t xstride = value_size * nch;
   const size_t ystride = xstride * static_cast<size_t>(image.width);
   for (size_t c = 0; c < nch; ++c) {
-    header.channels().insert(image.channels[c], Imf::Channel(options.half ? Imf::HALF : Imf::FLOAT));
-    frame.insert(image.channels[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data() + c)),
-                                               xstride, ystride));
+    header.channels().insert(image.channels[c], Imf::Channel(type));
+    frame.insert(image.channels[c], Imf::Slice(type, const_cast<char*>(base + c * value_size), xstride, ystride));
   }
   for (const auto& [name, value] : image.attributes) {
     std::string full = "dusk:" + name;

@@ -54,6 +54,10 @@ BakeScene readBakeScene(const ConfigDocument& doc) {
   BakeScene scene;
   scene.name = doc.name;
   scene.seed = root.integer("seed", 0, 4294967295LL, 1);
+  // Top-level keys starting with "x-" are free for the user, e.g. to hold YAML anchors.
+  for (const std::string& key : root.keys()) {
+    if (key.rfind("x-", 0) == 0) root.has(key);
+  }
   ConfigMap bake = root.map("bake");
   for (const std::string& name : bake.keys()) scene.assets.push_back(readAsset(bake, name, scene.seed));
   if (scene.assets.empty()) throw root.error("bake", "expected at least one asset");

@@ -7,6 +7,8 @@
 //       seed: 11            # optional, seeded generators only: overrides the scene seed
 //       level: 5            # generator parameters, see docs/config.md
 //
+// Top-level keys starting with "x-" are ignored, so that they can hold YAML anchors:
+//   x-sphere: &sphere {generator: icosphere, level: 4}
 // Other top-level sections (render, camera, ...) belong to later stages; until they exist they
 // are unknown keys.
 #pragma once

@@ -1,1 +1,13 @@
-
+include(GoogleTest)
+add_executable(dusk_unit_tests
+  test_config.cpp
+  test_recipe.cpp
+  test_store.cpp
+  test_atomic_file.cpp
+  test_icosphere.cpp
+  test_exr_io.cpp
+  test_scene.cpp
+  test_support.cpp)
+target_link_libraries(dusk_unit_tests PRIVATE dusk_bake OpenEXR::OpenEXR GTest::gtest_main GTest::gmock dusk_warnings)
+target_compile_definitions(dusk_unit_tests PRIVATE DUSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dusk_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,70 @@
+// The bake section of scene files, and the embedded default scene.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bake/store/scene.h"
+
+namespace dusk::bake {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string errorOf(std::string_view text) {
+  try {
+    readBakeScene(loadConfigString(text, "scene.yaml"));
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exitCode(), ExitCode::kUsage);
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+TEST(Scene, DefaultSceneIsEmbeddedAndValid) {
+  BakeScene scene = readBakeScene(defaultScene());
+  ASSERT_FALSE(scene.assets.empty());
+  EXPECT_EQ(scene.assets[0].name, "sky_dome");
+  EXPECT_EQ(scene.assets[0].recipe.generator, "icosphere");
+  EXPECT_EQ(scene.assets[0].recipe.params["level"], 5);
+}
+
+TEST(Scene, GeneratorDefaultsToTheAssetName) {
+  BakeScene scene = readBakeScene(loadConfigString("bake:\n  icosphere: {level: 2}\n", "scene.yaml"));
+  EXPECT_EQ(scene.assets[0].recipe.generator, "icosphere");
+}
+
+TEST(Scene, AssetsKeepDocumentOrder) {
+  BakeScene scene = readBakeScene(loadConfigString(
+      "bake:\n  zeta: {generator: icosphere}\n  alpha: {generator: icosphere, level: 1}\n", "scene.yaml"));
+  ASSERT_EQ(scene.assets.size(), 2u);
+  EXPECT_EQ(scene.assets[0].name, "zeta");
+  EXPECT_EQ(scene.assets[1].name, "alpha");
+}
+
+TEST(Scene, Errors) {
+  EXPECT_EQ(errorOf("bake:\n  sky:\n    generator: icosfere\n"),
+            "scene.yaml:3:16: bake.sky.generator: unknown generator \"icosfere\" (did you mean \"icosphere\"?); generators: icosphere");
+  EXPECT_EQ(errorOf("bake:\n  sky: {generator: icosphere, levle: 2}\n"),
+            "scene.yaml:2:31: bake.sky.levle: unknown key (did you mean \"level\"?)");
+  EXPECT_EQ(errorOf("bake:\n  sky: {generator: icosphere, seed: 4}\n"),
+            "scene.yaml:2:37: bake.sky.seed: generator icosphere takes no seed");
+  EXPECT_EQ(errorOf("bake:\n  sky: {generator: icosphere, method: frequency, level: 3}\n"),
+            "scene.yaml:2:57: bake.sky.level: applies only to method recursive; this asset uses method frequency");
+  EXPECT_THAT(errorOf("bake:\n  Sky-Dome: {generator: icosphere}\n"), HasSubstr("bake.Sky-Dome: asset names are"));
+  EXPECT_EQ(errorOf("seed: 1\n"), "scene.yaml:1:1: bake: missing required key: expected a mapping");
+  EXPECT_EQ(errorOf("bake: {}\n"), "scene.yaml:1:7: bake: expected at least one asset");
+  EXPECT_EQ(errorOf("seed: -1\nbake:\n  icosphere: {}\n"), "scene.yaml:1:7: seed: expected an integer in 0..4294967295, got -1");
+  EXPECT_EQ(errorOf("bake:\n  icosphere: {}\nrender: {}\n"), "scene.yaml:3:1: render: unknown key; allowed here: bake, seed");
+}
+
+TEST(Scene, XKeysHoldAnchors) {
+  BakeScene scene = readBakeScene(loadConfigString(
+      "x-sphere: &sphere {generator: icosphere, level: 2}\nbake:\n  a: *sphere\n  b:\n    <<: *sphere\n    level: 3\n",
+      "scene.yaml"));
+  ASSERT_EQ(scene.assets.size(), 2u);
+  EXPECT_EQ(scene.assets[0].recipe.params["level"], 2);
+  EXPECT_EQ(scene.assets[1].recipe.params["level"], 3);
+}
+
+}  // namespace
+}  // namespace dusk::bake
