@@ -1,0 +1,49 @@
+// Benchmarks of the bake front end: what a warm `dusk bake` spends its time on.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "bake/store/scene.h"
+#include "bake/store/store.h"
+
+namespace dusk::bake {
+namespace {
+
+void BM_ReadDefaultScene(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(readBakeScene(defaultScene()));
+}
+BENCHMARK(BM_ReadDefaultScene);
+
+void BM_RecipeKey(benchmark::State& state) {
+  Recipe recipe = readBakeScene(defaultScene()).assets[0].recipe;
+  for (auto _ : state) benchmark::DoNotOptimize(recipe.key());
+}
+BENCHMARK(BM_RecipeKey);
+
+// A cache hit: manifest read, size and content hash check of every file.
+void BM_CachedLookup(benchmark::State& state) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "dusk-bench-store";
+  std::filesystem::remove_all(dir);
+  AssetStore store(dir);
+  const AssetRequest req = readBakeScene(defaultScene()).assets[0];
+  StoreEntry entry = store.fetch(*req.generator, req.recipe, {}, false);
+  for (auto _ : state) benchmark::DoNotOptimize(store.fetch(*req.generator, req.recipe, {}, false));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * entry.totalBytes()));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_CachedLookup)->Unit(benchmark::kMicrosecond);
+
+// A cold bake of the default sky dome (icosphere level 5, Draco + glb).
+void BM_BakeIcosphereL5(benchmark::State& state) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "dusk-bench-bake";
+  AssetStore store(dir);
+  const AssetRequest req = readBakeScene(defaultScene()).assets[0];
+  for (auto _ : state) benchmark::DoNotOptimize(store.fetch(*req.generator, req.recipe, {}, true));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_BakeIcosphereL5)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace dusk::bake
+
+BENCHMARK_MAIN();
