@@ -3,9 +3,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <fmt/ranges.h>
+
 #include <cstdio>
+#include <optional>
 #include <thread>
 
+#include "bake/core/config.h"
 #include "bake/core/error.h"
 #include "bake/core/log.h"
 #include "bake/core/version.h"
@@ -26,6 +30,25 @@ constexpr const char* kExitCodes =
     "  1  runtime failure (I/O, GL, generator, unreadable input)\n"
     "  2  usage or config error (nothing is written)\n"
     "  3  a comparison found a difference (dusk diff)\n";
+
+// The first positional argument when it names no command (CLI11 would only say that a command is
+// required). Values of the shared options that take one are skipped.
+std::optional<std::string> unknownCommand(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--") return std::nullopt;
+    if (arg == "--cache" || arg == "--jobs" || arg == "-j" || arg == "--progress") {
+      ++i;
+      continue;
+    }
+    if (!arg.empty() && arg[0] == '-') continue;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->check_name(arg)) return std::nullopt;
+    }
+    return arg;
+  }
+  return std::nullopt;
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"dusk: offline asset baker and headless renderer for natural outdoor environments", "dusk"};
@@ -50,6 +73,15 @@ int run(int argc, char** argv) {
   SchemaOptions schema;
   addSchemaCommand(app, schema);
 
+  if (auto unknown = unknownCommand(app, argc, argv)) {
+    std::string message = fmt::format("unknown command \"{}\"", *unknown);
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (auto guess = closestMatch(*unknown, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
+    std::fprintf(stderr, "dusk: error: %s; commands: %s\nRun 'dusk --help' for usage.\n", message.c_str(),
+                 fmt::format("{}", fmt::join(names, ", ")).c_str());
+    return static_cast<int>(ExitCode::kUsage);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
