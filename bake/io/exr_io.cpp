@@ -86,7 +86,7 @@ void requireExr(const std::filesystem::path& path) {
 
 }  // namespace
 
-void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options) {
+void writeExrDirect(const std::filesystem::path& path, const Image& image, const ExrOptions& options) {
   const size_t nch = image.channels.size();
   if (image.width <= 0 || image.height <= 0 || nch == 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * nch) {
@@ -123,22 +123,27 @@ void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, co
   }
 }
 
-void writeExr(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options) {
+void writeExr(const std::filesystem::path& path, const Image& image, const ExrOptions& options) {
   AtomicFile file(path);
   writeExrDirect(file.tempPath(), image, options);
   file.commit();
 }
 
-ExrImage readExr(const std::filesystem::path& path) {
+Image readExr(const std::filesystem::path& path) {
   requireExr(path);
   try {
     Imf::InputFile in(path.c_str());
     const Imf::Header& header = in.header();
     const Imath::Box2i dw = header.dataWindow();
-    ExrImage image;
+    Image image;
     image.width = dw.max.x - dw.min.x + 1;
     image.height = dw.max.y - dw.min.y + 1;
-    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) image.channels.push_back(it.name());
+    bool all_half = true;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+      image.channels.push_back(it.name());
+      all_half = all_half && it.channel().type == Imf::HALF;
+    }
+    image.pixel_type = all_half ? "half" : "float";
     const size_t nch = image.channels.size();
     image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
     Imf::FrameBuffer frame;

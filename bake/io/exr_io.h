@@ -6,24 +6,14 @@
 // timestamps, host names or software versions are added. The file is written atomically.
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
-#include <map>
 #include <string>
-#include <variant>
 #include <vector>
+
+#include "bake/core/image.h"
 
 namespace dusk::io {
 
-using ExrAttribute = std::variant<int, float, std::string>;
-
-struct ExrImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::string> channels;  // e.g. {"R","G","B","A"} or {"Y"}
-  std::vector<float> pixels;          // width * height * channels.size(), row-major, top row first
-  std::map<std::string, ExrAttribute> attributes;  // names without the "dusk:" prefix
-};
 
 struct ExrOptions {
   bool half = false;                // 16-bit half floats instead of 32-bit floats
@@ -32,11 +22,12 @@ struct ExrOptions {
 
 // Writes image to path atomically (a temp file in the same directory, renamed when complete).
 // A runtime Error naming the file on failure.
-void writeExr(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options = {});
+void writeExr(const std::filesystem::path& path, const Image& image, const ExrOptions& options = {});
 // Writes image to exactly this path (used for temp paths handed out by the asset store).
-void writeExrDirect(const std::filesystem::path& path, const ExrImage& image, const ExrOptions& options = {});
-// Reads the first part as float pixels with all its channels and its dusk:* attributes.
-ExrImage readExr(const std::filesystem::path& path);
+void writeExrDirect(const std::filesystem::path& path, const Image& image, const ExrOptions& options = {});
+// Reads the first part as float pixels with all its channels and its dusk:* attributes
+// (pixel_type "half" when every channel is half). ExrOptions::half decides how a write stores it.
+Image readExr(const std::filesystem::path& path);
 
 struct ExrPartInfo {
   std::string name;

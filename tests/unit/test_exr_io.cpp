@@ -9,8 +9,8 @@
 namespace dusk::io {
 namespace {
 
-ExrImage gradient(int w, int h) {
-  ExrImage img;
+Image gradient(int w, int h) {
+  Image img;
   img.width = w;
   img.height = h;
   img.channels = {"R", "G", "B", "A"};
@@ -25,9 +25,9 @@ ExrImage gradient(int w, int h) {
 
 TEST(Exr, RoundTripFloatAndAttributes) {
   test::TempDir dir;
-  ExrImage img = gradient(17, 9);
+  Image img = gradient(17, 9);
   writeExr(dir / "a.exr", img);
-  ExrImage back = readExr(dir / "a.exr");
+  Image back = readExr(dir / "a.exr");
   EXPECT_EQ(back.width, 17);
   EXPECT_EQ(back.height, 9);
   // EXR stores channels sorted by name.
@@ -66,7 +66,7 @@ TEST(Exr, WritingIsDeterministic) {
 
 TEST(Exr, ErrorsNameTheFile) {
   test::TempDir dir;
-  ExrImage bad = gradient(4, 4);
+  Image bad = gradient(4, 4);
   bad.pixels.pop_back();
   EXPECT_THROW(writeExr(dir / "bad.exr", bad), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.exr"));

@@ -1,0 +1,38 @@
+// An image in memory as dusk's readers, writers and comparisons see it: float pixels, interleaved
+// channels, row-major, top row first, plus the source's pixel type and dusk:* attributes.
+// Values are whatever the file holds (scene-linear for EXR; 8/16-bit files are normalized to 0..1).
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dusk {
+
+using ImageAttribute = std::variant<int, float, std::string>;
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channels;  // e.g. {"R","G","B","A"} or {"Y"}
+  std::vector<float> pixels;          // width * height * channels.size()
+  std::string pixel_type = "float";   // of the source or target file: uint8, uint16, half, float, uint
+  std::map<std::string, ImageAttribute> attributes;  // names without the "dusk:" prefix
+
+  size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
+  size_t channelCount() const { return channels.size(); }
+  std::optional<size_t> channelIndex(const std::string& name) const {
+    for (size_t i = 0; i < channels.size(); ++i) {
+      if (channels[i] == name) return i;
+    }
+    return std::nullopt;
+  }
+  float at(int x, int y, size_t c) const {
+    return pixels[(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * channels.size() + c];
+  }
+};
+
+}  // namespace dusk
