@@ -3,8 +3,10 @@ configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bake/core
 
 add_library(dusk_core STATIC
   core/atomic_file.cpp
+  core/compare.cpp
   core/config.cpp
   core/error.cpp
+  core/flip.cpp
   core/hash.cpp
   core/log.cpp
   core/mesh.cpp
@@ -21,6 +23,7 @@ add_library(dusk_bake STATIC
   io/draco_io.cpp
   io/exr_io.cpp
   io/gltf.cpp
+  io/image_io.cpp
   store/recipe.cpp
   store/store.cpp
   store/scene.cpp)
@@ -29,3 +32,13 @@ target_link_libraries(dusk_bake
   PUBLIC dusk_core
   PRIVATE OpenEXR::OpenEXR
   draco::draco Threads::Threads dusk_warnings)
+target_link_libraries(dusk_bake PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(dusk_bake PRIVATE DUSK_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
+
+# libdusk_oiio.so: every non-EXR image format through OpenImageIO, loaded with dlopen only when
+# needed (see bake/io/oiio_plugin.h). It sits next to the dusk executable in the build tree.
+add_library(dusk_oiio MODULE io/oiio_plugin.cpp)
+target_include_directories(dusk_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dusk_oiio PRIVATE OpenImageIO::OpenImageIO dusk_warnings)
+set_target_properties(dusk_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+add_dependencies(dusk_bake dusk_oiio)

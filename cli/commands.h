@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bake/core/compare.h"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -36,6 +38,25 @@ struct InfoOptions {
 };
 void addInfoCommand(CLI::App& app, InfoOptions& options);
 int runInfo(const GlobalOptions& global, const InfoOptions& options);
+
+struct DiffOptions {
+  std::string a, b;
+  CompareThresholds thresholds;
+  std::vector<std::string> channels;
+  std::string alpha = "compare";
+  double scale = 1.0;
+  std::string frames;
+  std::optional<std::filesystem::path> out;
+  double out_scale = 0.0;  // 0: 1 / max error
+  std::vector<std::string> metrics;
+  bool flip = false;
+  double flip_fail = 0.05;
+  std::string flip_mode = "auto";
+  double ppd = 67.0206;
+  std::string tonemapper = "aces";
+};
+void addDiffCommand(CLI::App& app, DiffOptions& options);
+int runDiff(const GlobalOptions& global, DiffOptions& options);
 
 struct SchemaOptions {
   bool markdown = false;

@@ -70,6 +70,8 @@ int run(int argc, char** argv) {
   addBakeCommand(app, bake);
   InfoOptions info;
   addInfoCommand(app, info);
+  DiffOptions diff;
+  addDiffCommand(app, diff);
   SchemaOptions schema;
   addSchemaCommand(app, schema);
 
@@ -94,6 +96,7 @@ int run(int argc, char** argv) {
   setupLogging(global.quiet ? Verbosity::kQuiet : global.verbose ? Verbosity::kVerbose : Verbosity::kNormal);
   if (app.got_subcommand("bake")) return runBake(global, bake);
   if (app.got_subcommand("info")) return runInfo(global, info);
+  if (app.got_subcommand("diff")) return runDiff(global, diff);
   if (app.got_subcommand("schema")) return runSchema(global, schema);
   return static_cast<int>(ExitCode::kUsage);
 }

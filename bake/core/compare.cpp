@@ -1,0 +1,222 @@
+#include "bake/core/compare.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace dusk {
+
+const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kPass:
+      return "PASS";
+    case Verdict::kWarn:
+      return "WARN";
+    case Verdict::kFail:
+      return "FAIL";
+  }
+  return "?";
+}
+
+namespace {
+
+// The channels to compare and their indices in a and b; empty with problems on a mismatch.
+struct ChannelPlan {
+  std::vector<std::string> names;
+  std::vector<size_t> in_a;
+  std::vector<size_t> in_b;
+  std::optional<size_t> alpha_a;
+  std::optional<size_t> alpha_b;
+};
+
+ChannelPlan planChannels(const Image& a, const Image& b, const CompareOptions& options, std::vector<std::string>& problems) {
+  ChannelPlan plan;
+  std::vector<std::string> wanted = options.channels;
+  if (wanted.empty()) {
+    std::set<std::string> sa(a.channels.begin(), a.channels.end());
+    std::set<std::string> sb(b.channels.begin(), b.channels.end());
+    if (sa != sb) {
+      problems.push_back(fmt::format("channel mismatch: A has {} ({}), B has {} ({})", a.channels.size(),
+                                     fmt::join(a.channels, ","), b.channels.size(), fmt::join(b.channels, ",")));
+      return plan;
+    }
+    wanted = a.channels;
+  }
+  for (const std::string& name : wanted) {
+    auto ia = a.channelIndex(name);
+    auto ib = b.channelIndex(name);
+    if (!ia || !ib) {
+      problems.push_back(fmt::format("channel {} is missing in {} (A has {}, B has {})", name, !ia ? "A" : "B",
+                                     fmt::join(a.channels, ","), fmt::join(b.channels, ",")));
+      continue;
+    }
+    if (options.alpha == AlphaMode::kIgnore && name == "A") continue;
+    plan.names.push_back(name);
+    plan.in_a.push_back(*ia);
+    plan.in_b.push_back(*ib);
+  }
+  if (!problems.empty()) plan.names.clear();
+  if (options.alpha == AlphaMode::kPremultiply) {
+    plan.alpha_a = a.channelIndex("A");
+    plan.alpha_b = b.channelIndex("A");
+  }
+  return plan;
+}
+
+// Value of channel `ch` (index into the plan) of image img at pixel index p, scaled and premultiplied.
+inline double valueAt(const Image& img, size_t p, size_t index, std::optional<size_t> alpha, bool is_alpha, double scale) {
+  const float* px = img.pixels.data() + p * img.channels.size();
+  double v = px[index];
+  if (alpha && !is_alpha) v *= px[*alpha];
+  return v * scale;
+}
+
+}  // namespace
+
+CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options) {
+  CompareResult r;
+  r.width = a.width;
+  r.height = a.height;
+  if (a.width != b.width || a.height != b.height) {
+    r.comparable = false;
+    r.problems.push_back(fmt::format("size mismatch: A is {}x{}, B is {}x{}", a.width, a.height, b.width, b.height));
+  }
+  ChannelPlan plan = planChannels(a, b, options, r.problems);
+  if (!r.comparable || !r.problems.empty() || plan.names.empty()) {
+    if (r.problems.empty()) r.problems.push_back("no channels to compare");
+    r.comparable = false;
+    r.verdict = Verdict::kFail;
+    return r;
+  }
+  r.channels = plan.names;
+  const size_t nc = plan.names.size();
+  r.pixels = a.pixelCount();
+  r.per_channel.resize(nc);
+  for (size_t c = 0; c < nc; ++c) r.per_channel[c].name = plan.names[c];
+  std::vector<double> sum(nc, 0.0), sum_sq(nc, 0.0);
+  std::vector<size_t> finite_count(nc, 0);
+  const CompareThresholds& t = options.thresholds;
+  size_t max_pixel = 0;
+
+  for (size_t p = 0; p < r.pixels; ++p) {
+    bool warned = false, failed = false, nonfinite_a = false, nonfinite_b = false, nonfinite_differs = false;
+    for (size_t c = 0; c < nc; ++c) {
+      bool is_alpha = plan.names[c] == "A";
+      double va = valueAt(a, p, plan.in_a[c], plan.alpha_a, is_alpha, options.scale);
+      double vb = valueAt(b, p, plan.in_b[c], plan.alpha_b, is_alpha, options.scale);
+      bool fa = std::isfinite(va), fb = std::isfinite(vb);
+      if (!fa || !fb) {
+        nonfinite_a |= !fa;
+        nonfinite_b |= !fb;
+        ++r.per_channel[c].nonfinite;
+        bool same = (std::isnan(va) && std::isnan(vb)) || (std::isinf(va) && std::isinf(vb) && va == vb);
+        if (!same) nonfinite_differs = true;
+        continue;
+      }
+      double e = std::fabs(va - vb);
+      sum[c] += e;
+      sum_sq[c] += e * e;
+      ++finite_count[c];
+      ChannelResult& cr = r.per_channel[c];
+      if (e > cr.max) {
+        cr.max = e;
+        cr.max_x = static_cast<int>(p % static_cast<size_t>(a.width));
+        cr.max_y = static_cast<int>(p / static_cast<size_t>(a.width));
+      }
+      if (e > r.max) {  // the first pixel with the largest error, as idiff reports it
+        r.max = e;
+        max_pixel = p;
+        r.max_channel = plan.names[c];
+      }
+      if (!warned && e > t.warn) warned = true;
+      if (!failed && e > t.fail) failed = true;
+    }
+    if (nonfinite_a) ++r.nonfinite_a;
+    if (nonfinite_b) ++r.nonfinite_b;
+    if (nonfinite_differs) {
+      ++r.nonfinite_pixels;
+      warned = failed = true;
+    }
+    if (warned) ++r.nwarn;
+    if (failed) ++r.nfail;
+  }
+
+  double total = 0, total_sq = 0;
+  size_t count = 0;
+  for (size_t c = 0; c < nc; ++c) {
+    ChannelResult& cr = r.per_channel[c];
+    if (finite_count[c]) {
+      cr.mean = sum[c] / static_cast<double>(finite_count[c]);
+      cr.rms = std::sqrt(sum_sq[c] / static_cast<double>(finite_count[c]));
+    }
+    total += sum[c];
+    total_sq += sum_sq[c];
+    count += finite_count[c];
+  }
+  if (count) {
+    r.mean = total / static_cast<double>(count);
+    r.rms = std::sqrt(total_sq / static_cast<double>(count));
+  }
+  r.psnr = r.rms > 0 ? 20.0 * std::log10(1.0 / r.rms) : std::numeric_limits<double>::infinity();
+  r.max_x = static_cast<int>(max_pixel % static_cast<size_t>(a.width));
+  r.max_y = static_cast<int>(max_pixel / static_cast<size_t>(a.width));
+  if (r.max_channel.empty()) r.max_channel = plan.names[0];
+  for (size_t c = 0; c < nc; ++c) {
+    r.max_a.push_back(a.pixels[max_pixel * a.channels.size() + plan.in_a[c]]);
+    r.max_b.push_back(b.pixels[max_pixel * b.channels.size() + plan.in_b[c]]);
+  }
+
+  const double npels = static_cast<double>(r.pixels);
+  if (r.nonfinite_pixels > 0) {
+    r.problems.push_back(fmt::format("{} pixels have NaN or Inf values that differ (A: {} non-finite pixels, B: {})",
+                                     r.nonfinite_pixels, r.nonfinite_a, r.nonfinite_b));
+  }
+  if (static_cast<double>(r.nfail) > t.failpercent / 100.0 * npels) {
+    r.problems.push_back(fmt::format("{} pixels ({:.3g}%) over the fail threshold {}, more than the {}% allowed", r.nfail,
+                                     r.failPercent(), t.fail, t.failpercent));
+  }
+  if (r.max > t.hardfail) r.problems.push_back(fmt::format("max error {:.6g} over the hardfail threshold {}", r.max, t.hardfail));
+  if (!r.problems.empty()) {
+    r.verdict = Verdict::kFail;
+    return r;
+  }
+  if (static_cast<double>(r.nwarn) > t.warnpercent / 100.0 * npels) {
+    r.problems.push_back(fmt::format("{} pixels ({:.3g}%) over the warn threshold {}, more than the {}% allowed", r.nwarn,
+                                     r.warnPercent(), t.warn, t.warnpercent));
+  }
+  if (r.max > t.hardwarn) r.problems.push_back(fmt::format("max error {:.6g} over the hardwarn threshold {}", r.max, t.hardwarn));
+  r.verdict = r.problems.empty() ? Verdict::kPass : Verdict::kWarn;
+  return r;
+}
+
+Image differenceImage(const Image& a, const Image& b, const CompareOptions& options, double scale) {
+  std::vector<std::string> problems;
+  ChannelPlan plan = planChannels(a, b, options, problems);
+  Image out;
+  if (a.width != b.width || a.height != b.height || plan.names.empty()) return out;
+  out.width = a.width;
+  out.height = a.height;
+  out.channels = plan.names;
+  const size_t nc = plan.names.size();
+  out.pixels.resize(a.pixelCount() * nc);
+  double max = 0;
+  for (size_t p = 0; p < a.pixelCount(); ++p) {
+    for (size_t c = 0; c < nc; ++c) {
+      bool is_alpha = plan.names[c] == "A";
+      double va = valueAt(a, p, plan.in_a[c], plan.alpha_a, is_alpha, options.scale);
+      double vb = valueAt(b, p, plan.in_b[c], plan.alpha_b, is_alpha, options.scale);
+      double e = std::fabs(va - vb);
+      if (!std::isfinite(e)) e = -1;  // marked, resolved below
+      else max = std::max(max, e);
+      out.pixels[p * nc + c] = static_cast<float>(e);
+    }
+  }
+  double k = scale > 0 ? scale : (max > 0 ? 1.0 / max : 1.0);
+  for (float& v : out.pixels) v = v < 0 ? static_cast<float>(scale > 0 ? scale : 1.0) : static_cast<float>(v * k);
+  return out;
+}
+
+}  // namespace dusk

@@ -1,0 +1,427 @@
+// dusk diff A B: compare two images, two frame sequences or two directories (see bake/core/compare.h).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "bake/core/compare.h"
+#include "bake/core/error.h"
+#include "bake/core/flip.h"
+#include "bake/core/parallel.h"
+#include "bake/io/image_io.h"
+#include "cli/commands.h"
+
+namespace dusk::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kDiffHelp = R"(Thresholds (OpenImageIO idiff semantics; errors are |A - B| per channel, after --scale):
+  a pixel FAILS when any compared channel's error exceeds --fail, and WARNS when any exceeds --warn.
+  FAIL  if more than --failpercent percent of the pixels fail, or any error exceeds --hardfail,
+        or the sizes or channels differ, or NaN/Inf values differ, or a file is missing,
+        or (with --metric flip) the mean FLIP error exceeds --flip-fail;
+  WARN  else if more than --warnpercent percent of the pixels warn, or any error exceeds --hardwarn
+        (also when no pixel fails);
+  PASS  otherwise.
+Exit: 0 PASS or WARN, 3 FAIL, 1 unreadable input, 2 usage error.
+A and B: two image files (EXR, PNG, TIFF, JPEG, ...), two frame patterns with #### or %04d
+(renders/a.####.exr ref/a.####.exr, frames from --frames A-B or found on disk), or two directories
+(image files matched by relative path; a file present on one side only is a failure).)";
+
+struct FrameSpec {
+  std::string prefix, suffix;
+  int width = 0;  // zero padding
+};
+
+std::optional<FrameSpec> framePattern(const std::string& s) {
+  static const std::regex kHashes("(#+)");
+  static const std::regex kPrintf("%(0?)([0-9]*)d");
+  std::smatch m;
+  if (std::regex_search(s, m, kHashes)) {
+    return FrameSpec{m.prefix().str(), m.suffix().str(), static_cast<int>(m[1].length())};
+  }
+  if (std::regex_search(s, m, kPrintf)) {
+    return FrameSpec{m.prefix().str(), m.suffix().str(), m[2].length() ? std::stoi(m[2].str()) : 0};
+  }
+  return std::nullopt;
+}
+
+std::string frameName(const FrameSpec& f, long frame) { return fmt::format("{}{:0{}d}{}", f.prefix, frame, f.width, f.suffix); }
+
+// Frame numbers of files on disk matching the pattern.
+std::set<long> framesOnDisk(const FrameSpec& f) {
+  std::set<long> out;
+  fs::path pattern_path(f.prefix + "0" + f.suffix);
+  fs::path dir = pattern_path.parent_path().empty() ? fs::path(".") : pattern_path.parent_path();
+  std::string name_prefix = fs::path(f.prefix).filename().string();
+  if (!f.prefix.empty() && (f.prefix.back() == '/')) name_prefix.clear();
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::string name = e.path().filename().string();
+    if (name.size() <= name_prefix.size() + f.suffix.size() || name.rfind(name_prefix, 0) != 0 ||
+        name.substr(name.size() - f.suffix.size()) != f.suffix) {
+      continue;
+    }
+    std::string digits = name.substr(name_prefix.size(), name.size() - name_prefix.size() - f.suffix.size());
+    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
+    if (f.width > 0 && static_cast<int>(digits.size()) != f.width) continue;
+    out.insert(std::stol(digits));
+  }
+  return out;
+}
+
+bool isImageName(const fs::path& p) {
+  static const std::set<std::string> kExt = {".exr", ".png", ".tif", ".tiff", ".jpg", ".jpeg", ".hdr", ".bmp", ".tga"};
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return kExt.count(ext) > 0;
+}
+
+std::set<std::string> imagesUnder(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    std::string name = e.path().filename().string();
+    if (e.is_regular_file() && isImageName(e.path()) && name[0] != '.') out.insert(fs::relative(e.path(), dir).string());
+  }
+  return out;
+}
+
+struct PairResult {
+  std::string name;  // frame file name or relative path, for lists
+  fs::path a, b;
+  std::string missing;  // "A" or "B" when the file is absent on that side
+  std::string error;    // unreadable input
+  CompareResult compare;
+  std::optional<FlipResult> flip;
+  Verdict verdict = Verdict::kPass;
+  std::vector<std::string> problems;
+  double seconds = 0;
+};
+
+struct Job {
+  const DiffOptions& options;
+  CompareOptions compare;
+  int flip_jobs = 1;
+};
+
+bool isHdrInput(const Image& img) { return img.pixel_type == "half" || img.pixel_type == "float"; }
+
+void writeDiffImage(const fs::path& out, const Image& a, const Image& b, const PairResult& r, const Job& job) {
+  Image img;
+  if (r.flip) {
+    std::string ext = out.extension().string();
+    if (ext == ".exr") {
+      img.width = r.flip->width;
+      img.height = r.flip->height;
+      img.channels = {"Y"};
+      img.pixels = r.flip->map;
+    } else {
+      img = flipColorMap(*r.flip);
+    }
+  } else {
+    img = differenceImage(a, b, job.compare, job.options.out_scale);
+    if (out.extension() != ".exr") {
+      // 8/16-bit formats: RGB (or the single channel) of the difference, no alpha.
+      std::vector<std::string> keep;
+      for (const char* c : {"R", "G", "B"}) {
+        if (img.channelIndex(c)) keep.push_back(c);
+      }
+      if (keep.empty()) keep = {img.channels[0]};
+      Image rgb;
+      rgb.width = img.width;
+      rgb.height = img.height;
+      rgb.channels = keep;
+      for (size_t p = 0; p < img.pixelCount(); ++p) {
+        for (const std::string& c : keep) rgb.pixels.push_back(img.at(static_cast<int>(p % img.width), static_cast<int>(p / img.width), *img.channelIndex(c)));
+      }
+      img = std::move(rgb);
+    }
+  }
+  if (img.pixels.empty()) return;  // nothing comparable
+  io::ImageWriteOptions w;
+  w.bits = out.extension() == ".exr" ? 16 : 8;
+  io::writeImage(out, img, w);
+}
+
+PairResult comparePair(const Job& job, const std::string& name, const fs::path& a, const fs::path& b,
+                       const std::optional<fs::path>& out) {
+  auto start = std::chrono::steady_clock::now();
+  PairResult r;
+  r.name = name;
+  r.a = a;
+  r.b = b;
+  std::error_code ec;
+  bool has_a = fs::exists(a, ec), has_b = fs::exists(b, ec);
+  if (!has_a || !has_b) {
+    r.missing = !has_a ? "A" : "B";
+    r.verdict = Verdict::kFail;
+    r.problems.push_back(fmt::format("missing in {}: {}", r.missing, (!has_a ? a : b).string()));
+    return r;
+  }
+  Image ia, ib;
+  try {
+    auto fa = std::async(std::launch::async, [&] { return io::readImage(a); });
+    ib = io::readImage(b);
+    ia = fa.get();
+  } catch (const Error& e) {
+    r.error = e.what();
+    r.verdict = Verdict::kFail;
+    r.problems.push_back(r.error);
+    return r;
+  }
+  r.compare = compareImages(ia, ib, job.compare);
+  r.verdict = r.compare.verdict;
+  r.problems = r.compare.problems;
+  const DiffOptions& o = job.options;
+  if (o.flip && r.compare.comparable) {
+    bool hdr = o.flip_mode == "hdr" || (o.flip_mode == "auto" && isHdrInput(ia));
+    FlipOptions fo;
+    fo.ppd = o.ppd;
+    fo.tonemapper = o.tonemapper;
+    fo.jobs = job.flip_jobs;
+    std::vector<float> ra = linearRgb(ia, !isHdrInput(ia)), rb = linearRgb(ib, !isHdrInput(ib));
+    if (job.compare.scale != 1.0) {
+      for (float& v : ra) v = static_cast<float>(v * job.compare.scale);
+      for (float& v : rb) v = static_cast<float>(v * job.compare.scale);
+    }
+    // B is the reference (the golden), A the test image.
+    r.flip = hdr ? flipHdr(rb, ra, ia.width, ia.height, fo) : flipLdr(rb, ra, ia.width, ia.height, fo);
+    if (r.flip->mean > o.flip_fail) {
+      r.verdict = Verdict::kFail;
+      r.problems.push_back(fmt::format("mean FLIP {:.5f} over --flip-fail {}", r.flip->mean, o.flip_fail));
+    }
+  }
+  if (out) writeDiffImage(*out, ia, ib, r, job);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+nlohmann::json toJson(const PairResult& r) {
+  nlohmann::json j = {{"name", r.name}, {"a", r.a.string()}, {"b", r.b.string()}, {"verdict", verdictName(r.verdict)},
+                      {"problems", r.problems}, {"seconds", r.seconds}};
+  if (!r.missing.empty()) j["missing_in"] = r.missing;
+  if (!r.error.empty()) j["error"] = r.error;
+  const CompareResult& c = r.compare;
+  if (r.missing.empty() && r.error.empty() && c.comparable) {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(v > 0 ? "inf" : "-inf"); };
+    nlohmann::json per = nlohmann::json::array();
+    for (const ChannelResult& ch : c.per_channel) {
+      per.push_back({{"channel", ch.name}, {"mean", ch.mean}, {"rms", ch.rms}, {"max", ch.max}, {"max_x", ch.max_x},
+                     {"max_y", ch.max_y}, {"nonfinite", ch.nonfinite}});
+    }
+    j["width"] = c.width;
+    j["height"] = c.height;
+    j["channels"] = c.channels;
+    j["mean"] = c.mean;
+    j["rms"] = c.rms;
+    j["psnr"] = num(c.psnr);
+    j["max"] = {{"error", c.max}, {"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}, {"a", c.max_a}, {"b", c.max_b}};
+    j["pixels"] = c.pixels;
+    j["warn_pixels"] = c.nwarn;
+    j["warn_percent"] = c.warnPercent();
+    j["fail_pixels"] = c.nfail;
+    j["fail_percent"] = c.failPercent();
+    j["nonfinite"] = {{"a_pixels", c.nonfinite_a}, {"b_pixels", c.nonfinite_b}, {"differing_pixels", c.nonfinite_pixels}};
+    j["per_channel"] = per;
+  }
+  if (r.flip) {
+    j["flip"] = {{"mode", r.flip->hdr ? "hdr" : "ldr"}, {"mean", r.flip->mean}, {"median", r.flip->median}, {"max", r.flip->max}};
+    if (r.flip->hdr) {
+      j["flip"]["start_exposure"] = r.flip->start_exposure;
+      j["flip"]["stop_exposure"] = r.flip->stop_exposure;
+      j["flip"]["exposures"] = r.flip->exposures;
+    }
+  }
+  return j;
+}
+
+std::string valuesText(const std::vector<float>& v) { return fmt::format("({:.6g})", fmt::join(v, ", ")); }
+
+std::string detailText(const PairResult& r, const DiffOptions& o) {
+  std::string s = fmt::format("{}: {} vs {}\n", verdictName(r.verdict), r.a.string(), r.b.string());
+  const CompareResult& c = r.compare;
+  if (r.missing.empty() && r.error.empty() && c.comparable) {
+    const CompareThresholds& t = o.thresholds;
+    s += fmt::format("  {}x{}, channels {}\n", c.width, c.height, fmt::join(c.channels, ","));
+    s += fmt::format("  mean error {:.6g}, RMS {:.6g}, PSNR {}\n", c.mean, c.rms,
+                     std::isfinite(c.psnr) ? fmt::format("{:.2f} dB", c.psnr) : "inf");
+    s += fmt::format("  max error {:.6g} at ({}, {}) channel {}: A {} vs B {}\n", c.max, c.max_x, c.max_y, c.max_channel,
+                     valuesText(c.max_a), valuesText(c.max_b));
+    s += fmt::format("  {} pixels ({:.3g}%) over warn {}, {} pixels ({:.3g}%) over fail {}\n", c.nwarn, c.warnPercent(),
+                     t.warn, c.nfail, c.failPercent(), t.fail);
+    if (c.nonfinite_a || c.nonfinite_b) {
+      s += fmt::format("  NaN/Inf: {} pixels in A, {} in B, {} differing\n", c.nonfinite_a, c.nonfinite_b, c.nonfinite_pixels);
+    }
+    if (c.per_channel.size() > 1) {
+      for (const ChannelResult& ch : c.per_channel) {
+        s += fmt::format("    {:<4} mean {:.6g}, RMS {:.6g}, max {:.6g} at ({}, {}){}\n", ch.name, ch.mean, ch.rms, ch.max,
+                         ch.max_x, ch.max_y, ch.nonfinite ? fmt::format(", {} NaN/Inf", ch.nonfinite) : "");
+      }
+    }
+  }
+  if (r.flip) {
+    s += fmt::format("  FLIP ({}, {:.2f} ppd): mean {:.6f}, median {:.6f}, max {:.6f}\n", r.flip->hdr ? "HDR" : "LDR", o.ppd,
+                     r.flip->mean, r.flip->median, r.flip->max);
+  }
+  for (const std::string& p : r.problems) s += fmt::format("  {}: {}\n", verdictName(r.verdict), p);
+  return s;
+}
+
+std::string lineText(const PairResult& r) {
+  if (!r.missing.empty()) return fmt::format("{:<4}  {}  (missing in {})\n", "FAIL", r.name, r.missing);
+  if (!r.error.empty()) return fmt::format("{:<4}  {}  ({})\n", "FAIL", r.name, r.error);
+  const CompareResult& c = r.compare;
+  if (!c.comparable) return fmt::format("{:<4}  {}  ({})\n", verdictName(r.verdict), r.name, fmt::join(r.problems, "; "));
+  return fmt::format("{:<4}  {}  mean {:.3g}  max {:.3g}  fail {} px ({:.3g}%){}\n", verdictName(r.verdict), r.name, c.mean,
+                     c.max, c.nfail, c.failPercent(), r.flip ? fmt::format("  FLIP mean {:.4f}", r.flip->mean) : "");
+}
+
+}  // namespace
+
+void addDiffCommand(CLI::App& app, DiffOptions& o) {
+  CLI::App* cmd = app.add_subcommand("diff", "compare two images, frame sequences or directories with thresholds (exit 3 on FAIL)");
+  cmd->footer(kDiffHelp);
+  cmd->add_option("a", o.a, "the image, pattern or directory under test")->required();
+  cmd->add_option("b", o.b, "the reference image, pattern or directory")->required();
+  auto nonneg = CLI::NonNegativeNumber;
+  cmd->add_option("--fail", o.thresholds.fail, "per-channel error over which a pixel fails")->check(nonneg)->capture_default_str();
+  cmd->add_option("--failpercent", o.thresholds.failpercent, "percent of pixels allowed to fail")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--hardfail", o.thresholds.hardfail, "fail if any error exceeds this")->check(nonneg)->capture_default_str();
+  cmd->add_option("--warn", o.thresholds.warn, "per-channel error over which a pixel warns")->check(nonneg)->capture_default_str();
+  cmd->add_option("--warnpercent", o.thresholds.warnpercent, "percent of pixels allowed to warn")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--hardwarn", o.thresholds.hardwarn, "warn if any error exceeds this (default: inf)")->check(nonneg);
+  cmd->add_option("--channels", o.channels, "compare only these channels, e.g. R,G,B (default: all; both images must have the same set)")->delimiter(',');
+  cmd->add_option("--alpha", o.alpha, "compare: alpha is a channel like the others; ignore: skip A; premultiply: compare color times alpha")
+      ->check(CLI::IsMember({"compare", "ignore", "premultiply"}))->capture_default_str();
+  cmd->add_option("--scale", o.scale, "multiply both images by this before comparing (float images with large values)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--frames", o.frames, "frame range A-B (or one frame N) for #### / %04d patterns; default: the frames found on disk");
+  cmd->add_option("--out", o.out, "write a difference image (.exr or .png; a directory for sequences and directories)");
+  cmd->add_option("--out-scale", o.out_scale, "scale of the absolute difference image (default: 1 / max error)")->check(CLI::PositiveNumber);
+  cmd->add_option("--metric", o.metrics, "extra metric: flip (NVIDIA's FLIP, LDR or HDR)")->check(CLI::IsMember({"flip"}));
+  cmd->add_option("--flip-fail", o.flip_fail, "fail when the mean FLIP error exceeds this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--flip-mode", o.flip_mode, "ldr, hdr, or auto (hdr for half/float images, ldr for 8/16-bit ones)")
+      ->check(CLI::IsMember({"auto", "ldr", "hdr"}))->capture_default_str();
+  cmd->add_option("--ppd", o.ppd, "FLIP viewing condition in pixels per degree (default: 0.7 m from a 0.7 m wide 3840-pixel display)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--tonemapper", o.tonemapper, "HDR-FLIP tone mapper: aces, hable, reinhard")->check(CLI::IsMember({"aces", "hable", "reinhard"}))->capture_default_str();
+}
+
+int runDiff(const GlobalOptions& global, DiffOptions& o) {
+  o.flip = std::find(o.metrics.begin(), o.metrics.end(), "flip") != o.metrics.end();
+  if (o.thresholds.hardfail < o.thresholds.fail) throw usageError(fmt::format("--hardfail {} is below --fail {}", o.thresholds.hardfail, o.thresholds.fail));
+  Job job{o, {}, global.effectiveJobs()};
+  job.compare.thresholds = o.thresholds;
+  job.compare.channels = o.channels;
+  job.compare.alpha = o.alpha == "ignore" ? AlphaMode::kIgnore : o.alpha == "premultiply" ? AlphaMode::kPremultiply : AlphaMode::kCompare;
+  job.compare.scale = o.scale;
+
+  std::error_code ec;
+  const bool dirs = fs::is_directory(o.a, ec) && fs::is_directory(o.b, ec);
+  auto pa = framePattern(o.a), pb = framePattern(o.b);
+  std::string mode = dirs ? "directory" : (pa || pb) ? "sequence" : "pair";
+  if (!o.frames.empty() && mode != "sequence") throw usageError("--frames needs frame patterns (#### or %04d) in A and B");
+
+  // name, a, b for every comparison.
+  std::vector<std::tuple<std::string, fs::path, fs::path>> work;
+  if (mode == "pair") {
+    work.emplace_back(fs::path(o.a).filename().string(), o.a, o.b);
+  } else if (mode == "sequence") {
+    if (!pa || !pb) throw usageError(fmt::format("{} has no frame pattern (#### or %04d) but {} has", pa ? o.b : o.a, pa ? o.a : o.b));
+    std::set<long> frames;
+    if (!o.frames.empty()) {
+      static const std::regex kRange("([0-9]+)(?:-([0-9]+))?");
+      std::smatch m;
+      if (!std::regex_match(o.frames, m, kRange)) throw usageError(fmt::format("--frames {}: expected A-B or N, e.g. 1-48", o.frames));
+      long first = std::stol(m[1].str()), last = m[2].matched ? std::stol(m[2].str()) : first;
+      if (last < first) throw usageError(fmt::format("--frames {}: the range is empty", o.frames));
+      for (long f = first; f <= last; ++f) frames.insert(f);
+    } else {
+      frames = framesOnDisk(*pa);
+      std::set<long> fb = framesOnDisk(*pb);
+      frames.insert(fb.begin(), fb.end());
+      if (frames.empty()) throw runtimeError(fmt::format("no frames found for {} or {}", o.a, o.b));
+    }
+    for (long f : frames) work.emplace_back(fs::path(frameName(*pa, f)).filename().string(), frameName(*pa, f), frameName(*pb, f));
+  } else {
+    std::set<std::string> names = imagesUnder(o.a), nb = imagesUnder(o.b);
+    names.insert(nb.begin(), nb.end());
+    if (names.empty()) throw runtimeError(fmt::format("no image files in {} or {}", o.a, o.b));
+    for (const std::string& n : names) work.emplace_back(n, fs::path(o.a) / n, fs::path(o.b) / n);
+  }
+  if (mode == "pair") {
+    for (const fs::path& p : {fs::path(o.a), fs::path(o.b)}) {
+      if (!fs::exists(p, ec)) throw runtimeError(fmt::format("cannot read {}: no such file", p.string()));
+    }
+  }
+  if (o.out && mode != "pair") fs::create_directories(*o.out, ec);
+
+  std::vector<PairResult> results(work.size());
+  if (mode != "pair") job.flip_jobs = 1;
+  parallelFor(work.size(), mode == "pair" ? 1 : global.effectiveJobs(), [&](size_t i) {
+    const auto& [name, a, b] = work[i];
+    std::optional<fs::path> out;
+    if (o.out) {
+      if (mode == "pair") {
+        out = *o.out;
+      } else {
+        fs::path rel(name);
+        out = *o.out / rel.parent_path() / (rel.stem().string() + ".diff" + (o.flip ? ".png" : ".exr"));
+        fs::create_directories(out->parent_path(), ec);
+      }
+    }
+    results[i] = comparePair(job, name, a, b, out);
+  });
+
+  bool unreadable = false;
+  size_t counts[3] = {0, 0, 0};
+  Verdict overall = Verdict::kPass;
+  for (const PairResult& r : results) {
+    unreadable |= !r.error.empty();
+    ++counts[static_cast<int>(r.verdict)];
+    overall = std::max(overall, r.verdict);
+  }
+  if (mode == "pair" && unreadable) throw runtimeError(results[0].error);
+
+  if (global.json) {
+    nlohmann::json j = {{"mode", mode}, {"verdict", verdictName(overall)},
+                        {"thresholds", {{"fail", o.thresholds.fail}, {"failpercent", o.thresholds.failpercent},
+                                        {"hardfail", o.thresholds.hardfail}, {"warn", o.thresholds.warn},
+                                        {"warnpercent", o.thresholds.warnpercent},
+                                        {"hardwarn", std::isfinite(o.thresholds.hardwarn) ? nlohmann::json(o.thresholds.hardwarn) : nlohmann::json("inf")}}},
+                        {"results", nlohmann::json::array()}};
+    if (o.flip) j["thresholds"]["flip_fail"] = o.flip_fail;
+    for (const PairResult& r : results) j["results"].push_back(toJson(r));
+    if (mode != "pair") j["summary"] = {{"total", results.size()}, {"pass", counts[0]}, {"warn", counts[1]}, {"fail", counts[2]}};
+    std::fputs((j.dump(2) + "\n").c_str(), stdout);
+  } else if (!global.quiet) {
+    std::string text;
+    if (mode == "pair") {
+      text = detailText(results[0], o);
+    } else {
+      for (const PairResult& r : results) text += global.verbose ? detailText(r, o) : lineText(r);
+      std::vector<std::string> missing_a, missing_b;
+      for (const PairResult& r : results) {
+        if (r.missing == "A") missing_a.push_back(r.name);
+        if (r.missing == "B") missing_b.push_back(r.name);
+      }
+      text += fmt::format("{}: {} {} compared: {} PASS, {} WARN, {} FAIL{}{}\n", verdictName(overall), results.size(),
+                          mode == "sequence" ? "frames" : "files", counts[0], counts[1], counts[2],
+                          missing_a.empty() ? "" : fmt::format("; missing in A: {}", fmt::join(missing_a, ", ")),
+                          missing_b.empty() ? "" : fmt::format("; missing in B: {}", fmt::join(missing_b, ", ")));
+    }
+    std::fputs(text.c_str(), stdout);
+  }
+  if (unreadable) return static_cast<int>(ExitCode::kRuntime);
+  return overall == Verdict::kFail ? static_cast<int>(ExitCode::kDifference) : 0;
+}
+
+}  // namespace dusk::cli
