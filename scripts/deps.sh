@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config ccache git python3
+  build-essential cmake ninja-build pkg-config ccache git python3 python3-venv
   libopenimageio-dev openimageio-tools
   libopenexr-dev openexr
   libopencolorio-dev

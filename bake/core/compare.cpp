@@ -100,6 +100,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   std::vector<size_t> finite_count(nc, 0);
   const CompareThresholds& t = options.thresholds;
   size_t max_pixel = 0;
+  double peak = 0;  // the largest finite value of either image, for PSNR
 
   for (size_t p = 0; p < r.pixels; ++p) {
     bool warned = false, failed = false, nonfinite_a = false, nonfinite_b = false, nonfinite_differs = false;
@@ -116,6 +117,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
         if (!same) nonfinite_differs = true;
         continue;
       }
+      peak = std::max({peak, va, vb});
       double e = std::fabs(va - vb);
       sum[c] += e;
       sum_sq[c] += e * e;
@@ -160,7 +162,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
     r.mean = total / static_cast<double>(count);
     r.rms = std::sqrt(total_sq / static_cast<double>(count));
   }
-  r.psnr = r.rms > 0 ? 20.0 * std::log10(1.0 / r.rms) : std::numeric_limits<double>::infinity();
+  r.psnr = r.rms > 0 ? 20.0 * std::log10(std::max(1.0, peak) / r.rms) : std::numeric_limits<double>::infinity();
   r.max_x = static_cast<int>(max_pixel % static_cast<size_t>(a.width));
   r.max_y = static_cast<int>(max_pixel / static_cast<size_t>(a.width));
   if (r.max_channel.empty()) r.max_channel = plan.names[0];

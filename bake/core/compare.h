@@ -9,7 +9,8 @@
 //   WARN  otherwise, when more than `warnpercent` percent of the pixels warn, or any error exceeds
 //         `hardwarn` (this holds also when no pixel fails, unlike OIIO 2.4's idiff);
 //   PASS  otherwise.
-// Mean and RMS error are over all compared values; PSNR = 20·log10(1 / RMS) (infinite when equal).
+// Mean and RMS error are over all compared values; PSNR = 20·log10(peak / RMS), peak being the
+// largest value of either image but at least 1, as idiff computes it (infinite when equal).
 // A pixel where either image has a NaN or an infinity is not averaged: it is counted (per image
 // and per channel), reported, and is a failing pixel unless both hold the very same non-finite
 // value (NaN vs NaN, +Inf vs +Inf), which is reported but not a difference.

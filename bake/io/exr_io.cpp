@@ -17,6 +17,7 @@
 
 #include <Imath/half.h>
 
+#include <algorithm>
 #include <array>
 
 #include "bake/core/atomic_file.h"
@@ -143,6 +144,16 @@ Image readExr(const std::filesystem::path& path) {
       image.channels.push_back(it.name());
       all_half = all_half && it.channel().type == Imf::HALF;
     }
+    // EXR stores channels sorted by name; present them as R, G, B, A first, the rest after.
+    auto rank = [](const std::string& c) {
+      static const std::array<const char*, 4> kOrder = {"R", "G", "B", "A"};
+      for (size_t i = 0; i < kOrder.size(); ++i) {
+        if (c == kOrder[i]) return static_cast<int>(i);
+      }
+      return 4;
+    };
+    std::stable_sort(image.channels.begin(), image.channels.end(),
+                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
     image.pixel_type = all_half ? "half" : "float";
     const size_t nch = image.channels.size();
     image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);

@@ -25,7 +25,8 @@ struct ExrOptions {
 void writeExr(const std::filesystem::path& path, const Image& image, const ExrOptions& options = {});
 // Writes image to exactly this path (used for temp paths handed out by the asset store).
 void writeExrDirect(const std::filesystem::path& path, const Image& image, const ExrOptions& options = {});
-// Reads the first part as float pixels with all its channels and its dusk:* attributes
+// Reads the first part as float pixels with all its channels (R, G, B, A first, then the others in
+// the file's order) and its dusk:* attributes
 // (pixel_type "half" when every channel is half). ExrOptions::half decides how a write stores it.
 Image readExr(const std::filesystem::path& path);
 

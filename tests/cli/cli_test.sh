@@ -241,4 +241,164 @@ PY
   json out.txt "assert any(g['name']=='icosphere' for g in d)"
 }
 
+# Image pairs for the diff cases: a reference and variants with known differences (oiiotool).
+make_pairs() {
+  command -v oiiotool >/dev/null || fail "oiiotool (openimageio-tools) is needed"
+  oiiotool --pattern constant:color=0.5,0.5,0.5 40x30 3 -d half -o ref.exr
+  oiiotool ref.exr -o same.exr
+  oiiotool ref.exr --addc 0.002,0.002,0.002 -d half -o offset_small.exr     # under --fail
+  oiiotool ref.exr --addc 0.05,0,0 -d half -o offset_big.exr                 # over everything
+  oiiotool --pattern constant:color=1,1,1 1x1 3 ref.exr --paste +7+3 -d half -o onepixel.exr
+  oiiotool --pattern constant:color=0.506,0.506,0.506 10x10 3 ref.exr --paste +5+5 -d half -o box.exr
+  oiiotool --pattern constant:color=0.5,0.5,0.5 41x30 3 -d half -o wider.exr
+  oiiotool --pattern constant:color=0.5,0.5,0.5,1 40x30 4 -d half -o rgba.exr
+  oiiotool --pattern constant:color=0.5,0.5,0.5 40x30 3 -d uint8 -o ref8.png
+  oiiotool --pattern noise:type=gaussian:mean=0.5:stddev=0.15:seed=3 64x48 3 -d float -o noise.exr
+  oiiotool noise.exr --blur 3x3 -d float -o noise_blur.exr
+}
+
+case_diff_pairs() {
+  make_pairs
+  run 0 diff same.exr ref.exr
+  contains out.txt "PASS"
+  run 0 diff offset_small.exr ref.exr --json
+  json out.txt "r=d['results'][0]; assert d['verdict']=='PASS' and abs(r['mean']-0.002)<2e-4 and r['fail_pixels']==0, r"
+  run 3 diff offset_big.exr ref.exr
+  contains out.txt "FAIL"
+  contains out.txt "max error 0.0498"
+  run 3 diff onepixel.exr ref.exr --json
+  json out.txt "r=d['results'][0]; assert r['fail_pixels']==1 and r['max']['x']==7 and r['max']['y']==3 and abs(r['max']['b'][0]-0.5)<1e-3, r['max']"
+  run 0 diff onepixel.exr ref.exr --hardfail 1 --failpercent 0.1
+  contains out.txt "WARN"
+  run 3 diff box.exr ref.exr --json
+  json out.txt "r=d['results'][0]; assert r['fail_pixels']==100 and r['max']['error']<0.012, r"
+  run 0 diff box.exr ref.exr --failpercent 10
+  contains out.txt "WARN"
+  # WARN without any failing pixel (OIIO 2.4's idiff says PASS here).
+  run 0 diff offset_small.exr ref.exr --warn 0.001 --json
+  json out.txt "r=d['results'][0]; assert d['verdict']=='WARN' and r['fail_pixels']==0 and r['warn_pixels']==1200, r"
+  run 3 diff wider.exr ref.exr
+  contains out.txt "size mismatch: A is 41x30, B is 40x30"
+  run 3 diff rgba.exr ref.exr
+  contains out.txt "channel mismatch"
+  run 0 diff rgba.exr ref.exr --channels R,G,B
+  run 0 diff rgba.exr rgba.exr --alpha ignore --json
+  json out.txt "assert d['results'][0]['channels']==['R','G','B']"
+  # 8-bit PNG against half EXR: 0.5 quantizes to 128/255, 0.00196 away.
+  run 0 diff ref8.png ref.exr --json
+  json out.txt "r=d['results'][0]; assert abs(r['max']['error']-abs(128/255-0.5))<1e-4, r['max']"
+  run 1 diff missing.exr ref.exr
+  contains err.txt "missing.exr"
+  echo "not an image" > bad.png
+  run 1 diff bad.png ref.exr
+  contains err.txt "bad.png"
+  run 2 diff ref.exr
+  run 2 diff ref.exr ref.exr --fail -1
+  run 2 diff ref.exr ref.exr --frames 1-3
+  contains err.txt "--frames needs frame patterns"
+  run 3 diff offset_big.exr ref.exr --out d.exr
+  run 0 info d.exr --json
+  json out.txt "p=d['parts'][0]; assert (p['width'],p['height'])==(40,30)"
+  run 3 diff offset_big.exr ref.exr --out d.png --metric flip
+  [[ -s d.png ]] || fail "no FLIP map written"
+}
+
+case_diff_nan() {
+  oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o a.exr
+  oiiotool --pattern constant:color=nan,0.5,0.5 1x1 3 a.exr --paste +2+2 -d float -o nan.exr || fail "oiiotool could not make a NaN image"
+  oiiotool --pattern constant:color=inf,0.5,0.5 1x1 3 a.exr --paste +2+2 -d float -o inf.exr || fail "oiiotool could not make an Inf image"
+  run 3 diff nan.exr a.exr --json
+  json out.txt "r=d['results'][0]; assert r['nonfinite']['a_pixels']==1 and r['fail_pixels']==1, r"
+  run 0 diff nan.exr nan.exr --json
+  json out.txt "r=d['results'][0]; assert r['nonfinite']['a_pixels']>=1 and r['nonfinite']['differing_pixels']==0 and d['verdict']=='PASS', r"
+  run 3 diff nan.exr inf.exr --json
+  json out.txt "r=d['results'][0]; assert r['nonfinite']=={'a_pixels':1,'b_pixels':1,'differing_pixels':1}, r['nonfinite']"
+  run 3 diff nan.exr a.exr
+  contains out.txt "NaN/Inf: 1 pixels in A, 0 in B, 1 differing"
+}
+
+case_diff_idiff_agreement() {
+  command -v idiff >/dev/null || fail "idiff (openimageio-tools) is needed"
+  make_pairs
+  for pair in "offset_small.exr ref.exr" "offset_big.exr ref.exr" "onepixel.exr ref.exr" "box.exr ref.exr" "noise_blur.exr noise.exr" "ref8.png ref.exr"; do
+    set -- $pair
+    idiff -v -fail 100 -warn 100 "$1" "$2" > idiff.txt 2>&1
+    "$DUSK" diff "$1" "$2" --json > dusk.json
+    python3 - "$1" <<'PY' || fail "dusk and idiff disagree on $pair"
+import json, re, sys
+t = open("idiff.txt").read()
+d = json.load(open("dusk.json"))["results"][0]
+def num(label):
+    m = re.search(label + r"\s*=\s*([-+0-9.eEinf]+)", t)
+    assert m, (label, t)
+    return float(m.group(1))
+checks = [("Mean error", d["mean"]), ("RMS error", d["rms"]), ("Max error", d["max"]["error"])]
+if d["rms"] > 0:
+    checks.append(("Peak SNR", d["psnr"]))
+for label, mine in checks:
+    theirs = num(label)
+    assert abs(mine - theirs) <= 1e-5 * max(1.0, abs(theirs)) + 2e-6, f"{sys.argv[1]}: {label}: dusk {mine} vs idiff {theirs}"
+m = re.search(r"Max error\s*=\s*[-+0-9.e]+ @ \((\d+), (\d+), (\w+)\)", t)
+if m and d["max"]["error"] > 0:
+    assert (int(m.group(1)), int(m.group(2)), m.group(3)) == (d["max"]["x"], d["max"]["y"], d["max"]["channel"]), (m.groups(), d["max"])
+PY
+  done
+}
+
+case_diff_sequences() {
+  mkdir -p renders ref
+  for f in 1 2 3 4; do
+    oiiotool --pattern constant:color=0.$f,0.2,0.3 16x8 3 -d half -o ref/shot.000$f.exr
+    cp ref/shot.000$f.exr renders/shot.000$f.exr
+  done
+  oiiotool --pattern constant:color=0.9,0.2,0.3 16x8 3 -d half -o renders/shot.0003.exr   # a different frame 3
+  rm renders/shot.0004.exr                                                                 # frame 4 missing
+  run 3 diff 'renders/shot.####.exr' 'ref/shot.####.exr' --jobs 2
+  contains out.txt "FAIL  shot.0003.exr"
+  contains out.txt "missing in A: shot.0004.exr"
+  contains out.txt "4 frames compared: 2 PASS, 0 WARN, 2 FAIL"
+  run 0 diff 'renders/shot.%04d.exr' 'ref/shot.%04d.exr' --frames 1-2 --json
+  json out.txt "assert d['mode']=='sequence' and d['summary']=={'total':2,'pass':2,'warn':0,'fail':0}, d['summary']"
+  run 3 diff renders ref --json --out diffs
+  json out.txt "r={x['name']:x['verdict'] for x in d['results']}; assert r=={'shot.0001.exr':'PASS','shot.0002.exr':'PASS','shot.0003.exr':'FAIL','shot.0004.exr':'FAIL'}, r; assert [x for x in d['results'] if x['name']=='shot.0004.exr'][0]['missing_in']=='A'"
+  [[ -f diffs/shot.0003.diff.exr ]] || fail "no difference image for frame 3 in diffs/"
+  mkdir extra && cp ref/shot.0001.exr extra/ && cp ref/shot.0001.exr extra/only_here.exr
+  run 3 diff extra ref
+  contains out.txt "missing in B: only_here.exr"
+}
+
+case_diff_flip_agreement() {
+  venv="${DUSK_TEST_VENV:-$HOME/.cache/dusk-test/flip-venv}"
+  if [[ ! -x "$venv/bin/python" ]] || ! "$venv/bin/python" -c "import flip_evaluator" 2>/dev/null; then
+    rm -rf "$venv"
+    if ! { python3 -m venv "$venv" && "$venv/bin/pip" install -q flip-evaluator==1.7 numpy; } >pip.log 2>&1; then
+      echo "SKIP: cannot install NVIDIA's flip-evaluator from PyPI into $venv: $(tail -1 pip.log)"
+      exit 77
+    fi
+  fi
+  make_pairs
+  oiiotool --pattern checker:width=6:height=6 72x48 3 -d uint8 -o c1.png
+  oiiotool c1.png --addc 0.08,0,0.02 -d uint8 -o c2.png
+  oiiotool noise.exr --clamp:min=0:max=1 -d uint8 -o n1.png
+  oiiotool noise_blur.exr --clamp:min=0:max=1 -d uint8 -o n2.png
+  oiiotool --pattern checker:width=4:height=4:color1=8,4,2:color2=0.01,0.02,0.05 64x64 3 -d half -o h1.exr
+  oiiotool h1.exr --addc 0.05,0,0.1 -d half -o h2.exr
+  oiiotool noise.exr --mulc 6 -d half -o hn1.exr
+  oiiotool noise_blur.exr --mulc 6 -d half -o hn2.exr
+  cat > flip_ref.py <<'PY'
+import sys, flip_evaluator as flip
+m, mean, _ = flip.evaluate(sys.argv[1], sys.argv[2], sys.argv[3], applyMagma=False, parameters={"tonemapper": sys.argv[4]})
+print(mean)
+PY
+  for pair in "c2.png c1.png LDR aces" "n2.png n1.png LDR aces" "h2.exr h1.exr HDR aces" "hn2.exr hn1.exr HDR aces" "h2.exr h1.exr HDR reinhard" "hn2.exr hn1.exr HDR hable"; do
+    set -- $pair
+    theirs=$("$venv/bin/python" flip_ref.py "$2" "$1" "$3" "$4") || fail "flip-evaluator failed on $pair"
+    "$DUSK" diff "$1" "$2" --metric flip --flip-mode "${3,,}" --tonemapper "$4" --flip-fail 1 --fail 1 --hardfail 1 --json > f.json
+    python3 -c "
+import json; d=json.load(open('f.json'))['results'][0]['flip']; t=float('$theirs')
+print('FLIP $pair: dusk %.6f flip-evaluator %.6f' % (d['mean'], t))
+assert abs(d['mean'] - t) < 1e-3, (d['mean'], t)" || fail "FLIP means differ on $pair"
+  done
+}
+
 "case_$CASE"

@@ -30,10 +30,9 @@ TEST(Exr, RoundTripFloatAndAttributes) {
   Image back = readExr(dir / "a.exr");
   EXPECT_EQ(back.width, 17);
   EXPECT_EQ(back.height, 9);
-  // EXR stores channels sorted by name.
-  EXPECT_EQ(back.channels, (std::vector<std::string>{"A", "B", "G", "R"}));
-  EXPECT_FLOAT_EQ(back.pixels[(4 * 17 + 3) * 4 + 3], 3 / 17.0f);  // R at (3, 4)
-  EXPECT_FLOAT_EQ(back.pixels[(4 * 17 + 3) * 4 + 2], 4 / 9.0f);   // G
+  // EXR stores channels sorted by name; readExr puts R, G, B, A first again.
+  EXPECT_EQ(back.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(back.pixels, img.pixels);
   EXPECT_EQ(std::get<int>(back.attributes["seed"]), 42);
   EXPECT_EQ(std::get<float>(back.attributes["scale"]), 1.5f);
   EXPECT_EQ(std::get<std::string>(back.attributes["generator"]), "test");
