@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DuskWarnings)
 include(DuskEmbed)
 include(DuskDependencies)
+include(DuskGolden)
 
 add_subdirectory(bake)
 if(DUSK_BUILD_RENDER)

@@ -323,6 +323,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
   job.compare.channels = o.channels;
   job.compare.alpha = o.alpha == "ignore" ? AlphaMode::kIgnore : o.alpha == "premultiply" ? AlphaMode::kPremultiply : AlphaMode::kCompare;
   job.compare.scale = o.scale;
+  job.compare.jobs = global.effectiveJobs();
 
   std::error_code ec;
   const bool dirs = fs::is_directory(o.a, ec) && fs::is_directory(o.b, ec);
@@ -365,7 +366,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
   if (o.out && mode != "pair") fs::create_directories(*o.out, ec);
 
   std::vector<PairResult> results(work.size());
-  if (mode != "pair") job.flip_jobs = 1;
+  if (mode != "pair") job.flip_jobs = job.compare.jobs = 1;  // frames run in parallel instead
   parallelFor(work.size(), mode == "pair" ? 1 : global.effectiveJobs(), [&](size_t i) {
     const auto& [name, a, b] = work[i];
     std::optional<fs::path> out;

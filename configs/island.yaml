@@ -17,3 +17,11 @@ bake:
     method: recursive     # recursive | frequency
     level: 5              # 0..8 subdivisions (method recursive)
     glb: draco            # draco | uncompressed
+
+  # Night sky: the report's star dome image (1024², 4000 stars in a circle) and a 2048x1024
+  # equirectangular star map in cd/m² (9000 stars, magnitudes -1.5..6.5), seeded by `seed`.
+  stars:
+    generator: star_field
+    size: 1024            # texels
+    count: 4000
+    equirect_width: 2048  # texels; 0 disables the star map

@@ -1,5 +1,6 @@
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(golden)
 if(DUSK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <set>
 
+#include "bake/core/parallel.h"
+
 namespace dusk {
 
 const char* verdictName(Verdict v) {
@@ -96,54 +98,113 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   r.pixels = a.pixelCount();
   r.per_channel.resize(nc);
   for (size_t c = 0; c < nc; ++c) r.per_channel[c].name = plan.names[c];
+  const CompareThresholds& t = options.thresholds;
+
+  // Each row is accumulated on its own, then rows are merged in order: the sums are the same
+  // whatever the number of threads.
+  struct RowStats {
+    std::vector<double> sum, sum_sq, max;
+    std::vector<size_t> count, nonfinite, max_pixel;
+    double peak = 0, row_max = 0;
+    size_t row_max_pixel = 0, row_max_channel = 0;
+    size_t nwarn = 0, nfail = 0, nonfinite_a = 0, nonfinite_b = 0, nonfinite_pixels = 0;
+  };
+  std::vector<RowStats> rows(static_cast<size_t>(a.height));
+  std::vector<bool> is_alpha(nc);
+  for (size_t c = 0; c < nc; ++c) is_alpha[c] = plan.names[c] == "A";
+  const size_t width = static_cast<size_t>(a.width);
+  parallelFor(rows.size(), options.jobs, [&](size_t y) {
+    RowStats& s = rows[y];
+    s.sum.assign(nc, 0.0);
+    s.sum_sq.assign(nc, 0.0);
+    s.max.assign(nc, 0.0);
+    s.count.assign(nc, 0);
+    s.nonfinite.assign(nc, 0);
+    s.max_pixel.assign(nc, y * width);
+    s.row_max_pixel = y * width;
+    const size_t nca = a.channels.size(), ncb = b.channels.size();
+    const float* pa = a.pixels.data() + y * width * nca;
+    const float* pb = b.pixels.data() + y * width * ncb;
+    const bool plain = !plan.alpha_a && !plan.alpha_b && options.scale == 1.0;
+    const double warn = t.warn, fail = t.fail;
+    for (size_t i = 0; i < width; ++i, pa += nca, pb += ncb) {
+      const size_t p = y * width + i;
+      bool warned = false, failed = false, nonfinite_a = false, nonfinite_b = false, nonfinite_differs = false;
+      for (size_t c = 0; c < nc; ++c) {
+        double va, vb;
+        if (plain) {
+          va = pa[plan.in_a[c]];
+          vb = pb[plan.in_b[c]];
+        } else {
+          va = valueAt(a, p, plan.in_a[c], plan.alpha_a, is_alpha[c], options.scale);
+          vb = valueAt(b, p, plan.in_b[c], plan.alpha_b, is_alpha[c], options.scale);
+        }
+        const bool fa = std::isfinite(va), fb = std::isfinite(vb);
+        if (!fa || !fb) [[unlikely]] {
+          nonfinite_a |= !fa;
+          nonfinite_b |= !fb;
+          ++s.nonfinite[c];
+          bool same = (std::isnan(va) && std::isnan(vb)) || (std::isinf(va) && std::isinf(vb) && va == vb);
+          if (!same) nonfinite_differs = true;
+          continue;
+        }
+        s.peak = std::max(s.peak, std::max(va, vb));
+        const double e = std::fabs(va - vb);
+        s.sum[c] += e;
+        s.sum_sq[c] += e * e;
+        ++s.count[c];
+        if (e > s.max[c]) [[unlikely]] {
+          s.max[c] = e;
+          s.max_pixel[c] = p;
+          if (e > s.row_max) {  // the first pixel with the largest error, as idiff reports it
+            s.row_max = e;
+            s.row_max_pixel = p;
+            s.row_max_channel = c;
+          }
+        }
+        warned |= e > warn;
+        failed |= e > fail;
+      }
+      s.nonfinite_a += nonfinite_a;
+      s.nonfinite_b += nonfinite_b;
+      if (nonfinite_differs) [[unlikely]] {
+        ++s.nonfinite_pixels;
+        warned = failed = true;
+      }
+      s.nwarn += warned;
+      s.nfail += failed;
+    }
+  });
+
   std::vector<double> sum(nc, 0.0), sum_sq(nc, 0.0);
   std::vector<size_t> finite_count(nc, 0);
-  const CompareThresholds& t = options.thresholds;
   size_t max_pixel = 0;
   double peak = 0;  // the largest finite value of either image, for PSNR
-
-  for (size_t p = 0; p < r.pixels; ++p) {
-    bool warned = false, failed = false, nonfinite_a = false, nonfinite_b = false, nonfinite_differs = false;
+  r.max_channel = plan.names[0];
+  for (const RowStats& s : rows) {
     for (size_t c = 0; c < nc; ++c) {
-      bool is_alpha = plan.names[c] == "A";
-      double va = valueAt(a, p, plan.in_a[c], plan.alpha_a, is_alpha, options.scale);
-      double vb = valueAt(b, p, plan.in_b[c], plan.alpha_b, is_alpha, options.scale);
-      bool fa = std::isfinite(va), fb = std::isfinite(vb);
-      if (!fa || !fb) {
-        nonfinite_a |= !fa;
-        nonfinite_b |= !fb;
-        ++r.per_channel[c].nonfinite;
-        bool same = (std::isnan(va) && std::isnan(vb)) || (std::isinf(va) && std::isinf(vb) && va == vb);
-        if (!same) nonfinite_differs = true;
-        continue;
-      }
-      peak = std::max({peak, va, vb});
-      double e = std::fabs(va - vb);
-      sum[c] += e;
-      sum_sq[c] += e * e;
-      ++finite_count[c];
+      sum[c] += s.sum[c];
+      sum_sq[c] += s.sum_sq[c];
+      finite_count[c] += s.count[c];
       ChannelResult& cr = r.per_channel[c];
-      if (e > cr.max) {
-        cr.max = e;
-        cr.max_x = static_cast<int>(p % static_cast<size_t>(a.width));
-        cr.max_y = static_cast<int>(p / static_cast<size_t>(a.width));
+      cr.nonfinite += s.nonfinite[c];
+      if (s.max[c] > cr.max) {
+        cr.max = s.max[c];
+        cr.max_x = static_cast<int>(s.max_pixel[c] % width);
+        cr.max_y = static_cast<int>(s.max_pixel[c] / width);
       }
-      if (e > r.max) {  // the first pixel with the largest error, as idiff reports it
-        r.max = e;
-        max_pixel = p;
-        r.max_channel = plan.names[c];
-      }
-      if (!warned && e > t.warn) warned = true;
-      if (!failed && e > t.fail) failed = true;
     }
-    if (nonfinite_a) ++r.nonfinite_a;
-    if (nonfinite_b) ++r.nonfinite_b;
-    if (nonfinite_differs) {
-      ++r.nonfinite_pixels;
-      warned = failed = true;
+    if (s.row_max > r.max) {
+      r.max = s.row_max;
+      max_pixel = s.row_max_pixel;
+      r.max_channel = plan.names[s.row_max_channel];
     }
-    if (warned) ++r.nwarn;
-    if (failed) ++r.nfail;
+    peak = std::max(peak, s.peak);
+    r.nwarn += s.nwarn;
+    r.nfail += s.nfail;
+    r.nonfinite_a += s.nonfinite_a;
+    r.nonfinite_b += s.nonfinite_b;
+    r.nonfinite_pixels += s.nonfinite_pixels;
   }
 
   double total = 0, total_sq = 0;
@@ -165,7 +226,6 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   r.psnr = r.rms > 0 ? 20.0 * std::log10(std::max(1.0, peak) / r.rms) : std::numeric_limits<double>::infinity();
   r.max_x = static_cast<int>(max_pixel % static_cast<size_t>(a.width));
   r.max_y = static_cast<int>(max_pixel / static_cast<size_t>(a.width));
-  if (r.max_channel.empty()) r.max_channel = plan.names[0];
   for (size_t c = 0; c < nc; ++c) {
     r.max_a.push_back(a.pixels[max_pixel * a.channels.size() + plan.in_a[c]]);
     r.max_b.push_back(b.pixels[max_pixel * b.channels.size() + plan.in_b[c]]);

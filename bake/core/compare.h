@@ -46,6 +46,7 @@ struct CompareOptions {
   std::vector<std::string> channels;  // empty: every channel (both images must have the same set)
   AlphaMode alpha = AlphaMode::kCompare;
   double scale = 1.0;  // both images are multiplied by this before comparing (float images with large values)
+  int jobs = 1;        // threads; never changes the result
 };
 
 enum class Verdict { kPass, kWarn, kFail };

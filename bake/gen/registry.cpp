@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 
 #include "bake/gen/icosphere.h"
+#include "bake/gen/star_field.h"
 
 namespace dusk::bake {
 
 const std::vector<Generator>& generators() {
-  static const std::vector<Generator> kAll = {icosphereGenerator()};
+  static const std::vector<Generator> kAll = {icosphereGenerator(), starFieldGenerator()};
   return kAll;
 }
 

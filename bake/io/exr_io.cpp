@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <thread>
 
 #include "bake/core/atomic_file.h"
 #include "bake/core/error.h"
@@ -79,7 +81,17 @@ std::string attributeText(const Imf::Attribute& a) {
   return fmt::format("<{}>", a.typeName());
 }
 
+// OpenEXR (de)compresses chunks on its own thread pool; the bytes written do not depend on it.
+void useExrThreads() {
+  static const bool once = [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)once;
+}
+
 void requireExr(const std::filesystem::path& path) {
+  useExrThreads();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw runtimeError(fmt::format("cannot read {}: no such file", path.string()));
   if (!Imf::isOpenExrFile(path.c_str())) throw runtimeError(fmt::format("cannot read {}: not an OpenEXR file", path.string()));
@@ -94,6 +106,7 @@ void writeExrDirect(const std::filesystem::path& path, const Image& image, const
     throw runtimeError(fmt::format("cannot write {}: inconsistent image ({}x{}, {} channels, {} values)",
                                    path.string(), image.width, image.height, nch, image.pixels.size()));
   }
+  useExrThreads();
   Imf::Header header(image.width, image.height);
   header.compression() = compressionFor(options.compression, path);
   // OpenEXR converts between pixel types only when reading, so half data is converted here.

@@ -58,7 +58,7 @@ case_usage_errors() {
   run 2
   contains err.txt "A subcommand is required"
   run 2 bkae
-  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, schema'
+  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, diff, schema'
   run 2 --cache x bogus
   contains err.txt 'unknown command "bogus"'
   run 2 bake --no-such-flag
@@ -199,9 +199,9 @@ case_progress() {
   run 0 bake --progress never
   [[ ! -s err.txt ]] || fail "--progress never must print nothing"
   run 0 bake
-  contains err.txt "[1/1] sky_dome cached"
+  contains err.txt "] sky_dome cached"
   run 0 bake --json
-  contains err.txt "[1/1] sky_dome"
+  contains err.txt "] sky_dome"
   json out.txt "assert 'assets' in d"
 }
 
@@ -399,6 +399,24 @@ import json; d=json.load(open('f.json'))['results'][0]['flip']; t=float('$theirs
 print('FLIP $pair: dusk %.6f flip-evaluator %.6f' % (d['mean'], t))
 assert abs(d['mean'] - t) < 1e-3, (d['mean'], t)" || fail "FLIP means differ on $pair"
   done
+}
+
+case_golden_harness() {
+  # The golden runner passes on its own references, fails on a changed one and keeps the evidence.
+  harness="$SRC/tests/golden/run_golden.sh"
+  cp -r "$SRC/tests/golden/star_field" case
+  bash "$harness" "$DUSK" star_field case/scene.yaml case/ref "$WORK/g1" > g1.txt 2>&1 || { cat g1.txt; fail "golden run failed on its own references"; }
+  sed -i 's/seed: 42/seed: 43/' case/scene.yaml
+  if bash "$harness" "$DUSK" star_field case/scene.yaml case/ref "$WORK/g2" > g2.txt 2>&1; then fail "golden run passed on a changed output"; fi
+  contains g2.txt "output kept in $WORK/g2/out, difference images in $WORK/g2/diff"
+  [[ -f "$WORK/g2/diff/star_field_128.dome.diff.exr" ]] || fail "no difference image kept"
+  echo "--fail 0.5" > bad_thresholds.txt
+  if bash "$harness" "$DUSK" star_field case/scene.yaml case/ref "$WORK/g3" bad_thresholds.txt > g3.txt 2>&1; then fail "a threshold without a reason was accepted"; fi
+  contains g3.txt "has no comment saying why"
+  printf -- '--hardfail 1   # stars move with the seed: only the count of failing pixels matters here\n--failpercent 100  # every pixel may differ in this harness test\n' > thresholds.txt
+  bash "$harness" "$DUSK" star_field case/scene.yaml case/ref "$WORK/g4" thresholds.txt > g4.txt 2>&1 || { cat g4.txt; fail "thresholds file not applied"; }
+  if bash "$harness" "$DUSK" star_field case/scene.yaml case/missing "$WORK/g5" > g5.txt 2>&1; then fail "a case without references passed"; fi
+  contains g5.txt "scripts/update-goldens.sh star_field"
 }
 
 "case_$CASE"

@@ -1,0 +1,2 @@
+# Golden cases: bake (and later render) outputs compared with tests/golden/<case>/ref/.
+add_golden_test(NAME star_field CONFIG scene.yaml)
