@@ -19,6 +19,7 @@ target_link_libraries(dusk_core
 # dusk_bake: generators, file formats and the asset store.
 add_library(dusk_bake STATIC
   gen/registry.cpp
+  noise/noise.cpp
   gen/icosphere.cpp
   gen/star_field.cpp
   io/draco_io.cpp
