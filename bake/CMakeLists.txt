@@ -20,6 +20,7 @@ target_link_libraries(dusk_core
 add_library(dusk_bake STATIC
   gen/registry.cpp
   noise/noise.cpp
+  gen/cloud_volume.cpp
   gen/icosphere.cpp
   gen/star_field.cpp
   io/draco_io.cpp

@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
+#include "bake/gen/cloud_volume.h"
 #include "bake/gen/icosphere.h"
 #include "bake/gen/star_field.h"
 
 namespace dusk::bake {
 
 const std::vector<Generator>& generators() {
-  static const std::vector<Generator> kAll = {icosphereGenerator(), starFieldGenerator()};
+  static const std::vector<Generator> kAll = {icosphereGenerator(), starFieldGenerator(), cloudVolumeGenerator()};
   return kAll;
 }
 

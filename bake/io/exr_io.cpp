@@ -9,7 +9,11 @@
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfInputPart.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
@@ -99,23 +103,24 @@ void requireExr(const std::filesystem::path& path) {
 
 }  // namespace
 
-void writeExrDirect(const std::filesystem::path& path, const Image& image, const ExrOptions& options) {
+namespace {
+
+// The header and frame buffer of one image; `halves` keeps the converted data alive.
+void describe(const std::filesystem::path& path, const Image& image, const ExrOptions& options, Imf::Header& header,
+              Imf::FrameBuffer& frame, std::vector<Imath::half>& halves) {
   const size_t nch = image.channels.size();
   if (image.width <= 0 || image.height <= 0 || nch == 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * nch) {
     throw runtimeError(fmt::format("cannot write {}: inconsistent image ({}x{}, {} channels, {} values)",
                                    path.string(), image.width, image.height, nch, image.pixels.size()));
   }
-  useExrThreads();
-  Imf::Header header(image.width, image.height);
+  header = Imf::Header(image.width, image.height);
   header.compression() = compressionFor(options.compression, path);
   // OpenEXR converts between pixel types only when reading, so half data is converted here.
-  std::vector<Imath::half> halves;
   if (options.half) halves.assign(image.pixels.begin(), image.pixels.end());
   const Imf::PixelType type = options.half ? Imf::HALF : Imf::FLOAT;
   const size_t value_size = options.half ? sizeof(Imath::half) : sizeof(float);
   const char* base = options.half ? reinterpret_cast<const char*>(halves.data()) : reinterpret_cast<const char*>(image.pixels.data());
-  Imf::FrameBuffer frame;
   const size_t xstride = value_size * nch;
   const size_t ystride = xstride * static_cast<size_t>(image.width);
   for (size_t c = 0; c < nch; ++c) {
@@ -128,10 +133,43 @@ void writeExrDirect(const std::filesystem::path& path, const Image& image, const
     if (const float* f = std::get_if<float>(&value)) header.insert(full, Imf::FloatAttribute(*f));
     if (const std::string* s = std::get_if<std::string>(&value)) header.insert(full, Imf::StringAttribute(*s));
   }
+}
+
+}  // namespace
+
+void writeExrDirect(const std::filesystem::path& path, const Image& image, const ExrOptions& options) {
+  useExrThreads();
+  Imf::Header header;
+  Imf::FrameBuffer frame;
+  std::vector<Imath::half> halves;
+  describe(path, image, options, header, frame, halves);
   try {
     Imf::OutputFile out(path.c_str(), header);
     out.setFrameBuffer(frame);
     out.writePixels(image.height);
+  } catch (const std::exception& e) {
+    throw runtimeError(fmt::format("cannot write {}: {}", path.string(), e.what()));
+  }
+}
+
+void writeExrPartsDirect(const std::filesystem::path& path, const std::vector<ExrPart>& parts, const ExrOptions& options) {
+  useExrThreads();
+  if (parts.empty()) throw runtimeError(fmt::format("cannot write {}: no parts", path.string()));
+  std::vector<Imf::Header> headers(parts.size());
+  std::vector<Imf::FrameBuffer> frames(parts.size());
+  std::vector<std::vector<Imath::half>> halves(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) {
+    describe(path, parts[i].image, options, headers[i], frames[i], halves[i]);
+    headers[i].setName(parts[i].name);
+    headers[i].setType(Imf::SCANLINEIMAGE);
+  }
+  try {
+    Imf::MultiPartOutputFile out(path.c_str(), headers.data(), static_cast<int>(headers.size()));
+    for (size_t i = 0; i < parts.size(); ++i) {
+      Imf::OutputPart part(out, static_cast<int>(i));
+      part.setFrameBuffer(frames[i]);
+      part.writePixels(parts[i].image.height);
+    }
   } catch (const std::exception& e) {
     throw runtimeError(fmt::format("cannot write {}: {}", path.string(), e.what()));
   }
@@ -187,6 +225,46 @@ Image readExr(const std::filesystem::path& path) {
       else image.attributes[name] = attributeText(a);
     }
     return image;
+  } catch (const std::exception& e) {
+    throw runtimeError(fmt::format("cannot read {}: {}", path.string(), e.what()));
+  }
+}
+
+std::vector<ExrPart> readExrParts(const std::filesystem::path& path) {
+  requireExr(path);
+  try {
+    Imf::MultiPartInputFile in(path.c_str());
+    std::vector<ExrPart> parts;
+    for (int i = 0; i < in.parts(); ++i) {
+      const Imf::Header& h = in.header(i);
+      Imf::InputPart part(in, i);
+      const Imath::Box2i dw = h.dataWindow();
+      ExrPart out;
+      if (h.hasName()) out.name = h.name();
+      Image& image = out.image;
+      image.width = dw.max.x - dw.min.x + 1;
+      image.height = dw.max.y - dw.min.y + 1;
+      for (auto it = h.channels().begin(); it != h.channels().end(); ++it) image.channels.push_back(it.name());
+      const size_t nch = image.channels.size();
+      image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
+      Imf::FrameBuffer frame;
+      for (size_t c = 0; c < nch; ++c) {
+        frame.insert(image.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + c, dw, sizeof(float) * nch,
+                                                         sizeof(float) * nch * image.width));
+      }
+      part.setFrameBuffer(frame);
+      part.readPixels(dw.min.y, dw.max.y);
+      for (auto it = h.begin(); it != h.end(); ++it) {
+        std::string name = it.name();
+        if (name.rfind("dusk:", 0) != 0) continue;
+        const Imf::Attribute& a = it.attribute();
+        if (auto* iv = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name.substr(5)] = iv->value();
+        else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name.substr(5)] = f->value();
+        else image.attributes[name.substr(5)] = attributeText(a);
+      }
+      parts.push_back(std::move(out));
+    }
+    return parts;
   } catch (const std::exception& e) {
     throw runtimeError(fmt::format("cannot read {}: {}", path.string(), e.what()));
   }

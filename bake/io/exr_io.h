@@ -30,6 +30,15 @@ void writeExrDirect(const std::filesystem::path& path, const Image& image, const
 // (pixel_type "half" when every channel is half). ExrOptions::half decides how a write stores it.
 Image readExr(const std::filesystem::path& path);
 
+// A multi-part EXR: one part per image (all the same size), each named and carrying its own dusk:*
+// attributes. Volumes are stored this way, one part per z slice (OpenEXR has no volumes).
+struct ExrPart {
+  std::string name;
+  Image image;
+};
+void writeExrPartsDirect(const std::filesystem::path& path, const std::vector<ExrPart>& parts, const ExrOptions& options = {});
+std::vector<ExrPart> readExrParts(const std::filesystem::path& path);
+
 struct ExrPartInfo {
   std::string name;
   int width = 0;

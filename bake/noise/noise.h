@@ -16,6 +16,7 @@
 // Coordinates are in lattice cells; a texture of N texels with P cells samples x = (i + 0.5) P / N.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -28,6 +29,9 @@ class ValueNoise2 {
  public:
   ValueNoise2(uint64_t seed, int px, int py, Interp interp = Interp::kQuintic);
   float operator()(float x, float y) const;
+  // Adds weight * f(x0 + i * step, y) to out[i] for i < count: operator()'s values up to float rounding, a
+  // row at a time (the y interpolation is done once per lattice cell).
+  void addRow(float x0, float step, float y, int count, float* out, float weight) const;
 
  private:
   int px_, py_;
@@ -39,6 +43,9 @@ class ValueNoise3 {
  public:
   ValueNoise3(uint64_t seed, int px, int py, int pz, Interp interp = Interp::kQuintic);
   float operator()(float x, float y, float z) const;
+  // Adds weight * f(x0 + i * step, y, z) to out[i] for i < count: operator()'s values up to float rounding,
+  // a row at a time (the y and z interpolation is done once per lattice cell).
+  void addRow(float x0, float step, float y, float z, int count, float* out, float weight) const;
 
  private:
   int px_, py_, pz_;
@@ -50,6 +57,9 @@ class PerlinNoise2 {
  public:
   PerlinNoise2(uint64_t seed, int px, int py);
   float operator()(float x, float y) const;
+  // Adds weight * f(x0 + i * step, y) to out[i] for i < count: operator()'s values up to float rounding, a
+  // row at a time (the y interpolation is done once per lattice cell).
+  void addRow(float x0, float step, float y, int count, float* out, float weight) const;
 
  private:
   int px_, py_;
@@ -60,6 +70,9 @@ class PerlinNoise3 {
  public:
   PerlinNoise3(uint64_t seed, int px, int py, int pz);
   float operator()(float x, float y, float z) const;
+  // Adds weight * f(x0 + i * step, y, z) to out[i] for i < count: operator()'s values up to float rounding,
+  // a row at a time (the y and z interpolation is done once per lattice cell).
+  void addRow(float x0, float step, float y, float z, int count, float* out, float weight) const;
 
  private:
   int px_, py_, pz_;
@@ -85,6 +98,9 @@ class WorleyNoise3 {
  public:
   WorleyNoise3(uint64_t seed, int px, int py, int pz);
   WorleyResult operator()(float x, float y, float z) const;
+  // F1 at the `count` points (x0 + i * step, y, z): the same values as operator(), computed a row
+  // at a time (the candidate points of a cell are gathered once for all samples in it).
+  void f1Row(float x0, float step, float y, float z, int count, float* out) const;
 
  private:
   int px_, py_, pz_;
@@ -115,6 +131,15 @@ class Fbm {
       scale *= p.lacunarity;
     }
     for (float& w : weights_) w /= total;
+  }
+  // out[i] = fbm(x0 + i * step, rest...) for i < count, using the octaves' addRow.
+  template <typename... Rest>
+  void row(float x0, float step, int count, float* out, Rest... rest) const {
+    std::fill(out, out + count, 0.0f);
+    for (size_t o = 0; o < octaves_.size(); ++o) {
+      const float k = scales_[o];
+      octaves_[o].addRow(x0 * k, step * k, (rest * k)..., count, out, weights_[o]);
+    }
   }
   template <typename... Coords>
   float operator()(Coords... c) const {

@@ -148,3 +148,47 @@ TEST(Noise, DeterministicPerSeed) {
 
 }  // namespace
 }  // namespace dusk::noise
+
+namespace dusk::noise {
+namespace {
+
+TEST(Noise, RowsMatchPointEvaluation) {
+  ValueNoise2 v2(4, 8, 8);
+  ValueNoise3 v3(4, 8, 8, 4, Interp::kLinear);
+  PerlinNoise2 p2(4, 8, 8);
+  PerlinNoise3 p3(4, 8, 8, 4);
+  WorleyNoise3 w3(4, 8, 8, 4);
+  const int n = 100;
+  const float x0 = 0.05f, step = 0.13f, y = 3.3f, z = 1.7f;
+  std::vector<float> a(n, 0.0f), b(n, 0.0f), c(n, 0.0f), d(n, 0.0f), e(n, 0.0f);
+  v2.addRow(x0, step, y, n, a.data(), 1.0f);
+  v3.addRow(x0, step, y, z, n, b.data(), 1.0f);
+  p2.addRow(x0, step, y, n, c.data(), 1.0f);
+  p3.addRow(x0, step, y, z, n, d.data(), 2.0f);
+  w3.f1Row(x0, step, y, z, n, e.data());
+  for (int i = 0; i < n; ++i) {
+    const float x = x0 + i * step;
+    ASSERT_NEAR(a[i], v2(x, y), 1e-5f) << i;
+    ASSERT_NEAR(b[i], v3(x, y, z), 1e-5f) << i;
+    ASSERT_NEAR(c[i], p2(x, y), 1e-5f) << i;
+    ASSERT_NEAR(d[i], 2.0f * p3(x, y, z), 2e-5f) << i;
+    ASSERT_NEAR(e[i], w3(x, y, z).f1, 1e-5f) << i;
+  }
+  // The regular path: texel centres, 8 samples per cell.
+  std::vector<float> r2(64, 0.0f), r3(64, 0.0f);
+  v2.addRow(1.0f / 16, 1.0f / 8, y, 64, r2.data(), 1.0f);
+  p3.addRow(1.0f / 16, 1.0f / 8, y, z, 64, r3.data(), 1.0f);
+  for (int i = 0; i < 64; ++i) {
+    ASSERT_NEAR(r2[i], v2((i + 0.5f) / 8, y), 1e-5f) << i;
+    ASSERT_NEAR(r3[i], p3((i + 0.5f) / 8, y, z), 1e-5f) << i;
+  }
+  FbmParams fp;
+  auto make = [](int o, int scale) { return PerlinNoise3(hash(3, o), 4 * scale, 4 * scale, 4 * scale); };
+  Fbm<PerlinNoise3, decltype(make)> fbm(fp, make);
+  std::vector<float> f(n);
+  fbm.row(x0, step, n, f.data(), y, z);
+  for (int i = 0; i < n; ++i) ASSERT_NEAR(f[i], fbm(x0 + i * step, y, z), 2e-5f) << i;
+}
+
+}  // namespace
+}  // namespace dusk::noise

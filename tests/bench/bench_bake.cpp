@@ -1,0 +1,95 @@
+// Benchmarks of the bake kernels: noise per sample and the cloud volumes (scripts/bench.sh bake).
+#include <benchmark/benchmark.h>
+
+#include "bake/gen/cloud_volume.h"
+#include "bake/noise/noise.h"
+#include "bake/noise/random.h"
+
+namespace dusk {
+namespace {
+
+// 4-octave fBm over a 256 x 64 x 4 block, a row at a time (how the generators sample).
+// Reported: ns_per_sample (per core, this benchmark is single-threaded).
+template <typename MakeOne>
+void fbmPerSample(benchmark::State& state, MakeOne make_one) {
+  noise::FbmParams p;
+  p.octaves = 4;
+  auto make = [&](int o, int scale) { return make_one(noise::hash(1, o), 16 * scale); };
+  noise::Fbm<decltype(make_one(0, 1)), decltype(make)> fbm(p, make);
+  std::vector<float> row(256);
+  const float step = 16.0f / 256.0f;
+  float sum = 0;
+  for (auto _ : state) {
+    for (int z = 0; z < 4; ++z) {
+      for (int y = 0; y < 64; ++y) {
+        fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step, (z + 0.5f) * step);
+        sum += row[y];
+      }
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  const double samples = static_cast<double>(state.iterations()) * 4 * 64 * 256;
+  state.SetItemsProcessed(static_cast<int64_t>(samples));
+  state.counters["ns_per_sample"] = benchmark::Counter(samples / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ValueFbm4_3D(benchmark::State& state) {
+  fbmPerSample(state, [](uint64_t seed, int period) { return noise::ValueNoise3(seed, period, period, period); });
+}
+BENCHMARK(BM_ValueFbm4_3D);
+
+void BM_PerlinFbm4_3D(benchmark::State& state) {
+  fbmPerSample(state, [](uint64_t seed, int period) { return noise::PerlinNoise3(seed, period, period, period); });
+}
+BENCHMARK(BM_PerlinFbm4_3D);
+
+// The same over a 256 x 256 2D block (heightmaps, material textures).
+template <typename MakeOne>
+void fbmPerSample2(benchmark::State& state, MakeOne make_one) {
+  noise::FbmParams p;
+  p.octaves = 4;
+  auto make = [&](int o, int scale) { return make_one(noise::hash(1, o), 16 * scale); };
+  noise::Fbm<decltype(make_one(0, 1)), decltype(make)> fbm(p, make);
+  std::vector<float> row(256);
+  const float step = 16.0f / 256.0f;
+  float sum = 0;
+  for (auto _ : state) {
+    for (int y = 0; y < 256; ++y) {
+      fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step);
+      sum += row[y];
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  const double samples = static_cast<double>(state.iterations()) * 256 * 256;
+  state.SetItemsProcessed(static_cast<int64_t>(samples));
+  state.counters["ns_per_sample"] = benchmark::Counter(samples / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ValueFbm4_2D(benchmark::State& state) {
+  fbmPerSample2(state, [](uint64_t seed, int period) { return noise::ValueNoise2(seed, period, period); });
+}
+BENCHMARK(BM_ValueFbm4_2D);
+
+void BM_PerlinFbm4_2D(benchmark::State& state) {
+  fbmPerSample2(state, [](uint64_t seed, int period) { return noise::PerlinNoise2(seed, period, period); });
+}
+BENCHMARK(BM_PerlinFbm4_2D);
+
+void BM_NubisShape128(benchmark::State& state) {
+  bake::NubisParams p;
+  p.jobs = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(bake::nubisShape(p));
+}
+BENCHMARK(BM_NubisShape128)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReportClouds64(benchmark::State& state) {
+  bake::ReportCloudParams p;
+  p.jobs = 2;
+  for (auto _ : state) benchmark::DoNotOptimize(bake::reportClouds(p));
+}
+BENCHMARK(BM_ReportClouds64)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace dusk
+
+BENCHMARK_MAIN();
