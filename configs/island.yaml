@@ -25,3 +25,13 @@ bake:
     size: 1024            # texels
     count: 4000
     equirect_width: 2048  # texels; 0 disables the star map
+
+  # Cloud noise: Nubis-style 128³ RGBA shape volume, 32³ detail volume and 128² curl map, each
+  # volume also as a flipbook atlas. method: report gives the report's layered value-noise cube.
+  clouds:
+    generator: cloud_volume
+    method: nubis         # nubis | report
+    shape_size: 128       # texels
+    shape_cells: 4        # base Worley/Perlin cells (must divide shape_size)
+    detail_size: 32       # texels
+    curl_size: 128        # texels

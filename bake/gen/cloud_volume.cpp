@@ -280,10 +280,10 @@ Generator cloudVolumeGenerator() {
   g.params = {
       {"method", ParamType::kChoice, "nubis", "report: the report's layered value noise; nubis: shape (Perlin-Worley + Worley fBm), detail and curl textures", "", 0, 0, {"report", "nubis"}},
       {"size", ParamType::kInt, 64, "report: edge of the cube", "texels", 8, 256, {}},
-      {"cells", ParamType::kInt, 16, "report: lattice cells of the finest layer per axis (divides size; divisible by 2^(layers-1))", "cells", 1, 256, {}},
+      {"cells", ParamType::kInt, 8, "report: lattice cells of the finest layer per axis (divides size; divisible by 2^(layers-1))", "cells", 1, 256, {}},
       {"layers", ParamType::kInt, 4, "report: number of layers (octaves)", "", 1, 8, {}},
       {"gain", ParamType::kFloat, 0.5, "report: weight of each finer layer against the coarser sum", "", 0.0, 1.0, {}},
-      {"blur", ParamType::kInt, 1, "report: box blur radius after each combination", "texels", 0, 8, {}},
+      {"blur", ParamType::kInt, 2, "report: box blur radius after each combination", "texels", 0, 8, {}},
       {"cover", ParamType::kFloat, 0.4, "report: exponential filter cloud cover cut-off", "", 0.0, 1.0, {}},
       {"sharpness", ParamType::kFloat, 0.97, "report: exponential filter sharpness (closer to 1: softer)", "", 0.5, 0.9999, {}},
       {"shape_size", ParamType::kInt, 128, "nubis: edge of the RGBA shape volume", "texels", 8, 256, {}},

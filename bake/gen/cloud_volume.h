@@ -43,10 +43,10 @@ struct Volume {
 struct ReportCloudParams {
   uint64_t seed = 1;
   int size = 64;
-  int cells = 16;   // lattice cells of the finest layer along each axis
+  int cells = 8;    // lattice cells of the finest layer along each axis
   int layers = 4;   // the coarsest has cells / 2^(layers-1) cells
   float gain = 0.5f;
-  int blur = 1;     // box blur radius in texels after each combination, 0: none
+  int blur = 2;     // box blur radius in texels after each combination, 0: none
   float cover = 0.4f;
   float sharpness = 0.97f;
   int jobs = 1;

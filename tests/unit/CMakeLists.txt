@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_executable(dusk_unit_tests
+  test_cloud_volume.cpp
   test_compare.cpp
   test_config.cpp
   test_recipe.cpp
