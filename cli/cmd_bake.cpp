@@ -7,7 +7,6 @@
 #include <exception>
 #include <filesystem>
 #include <map>
-#include <set>
 #include <thread>
 
 #include "bake/core/atomic_file.h"
@@ -34,59 +33,56 @@ void addBakeCommand(CLI::App& app, BakeOptions& options) {
 
 namespace {
 
-std::vector<const AssetRequest*> selectAssets(const bake::BakeScene& scene, const std::vector<std::string>& only) {
-  std::vector<const AssetRequest*> out;
-  if (only.empty()) {
-    for (const AssetRequest& a : scene.assets) out.push_back(&a);
-    return out;
-  }
-  std::vector<std::string> names;
-  for (const AssetRequest& a : scene.assets) names.push_back(a.name);
-  std::set<std::string> wanted;
-  for (const std::string& name : only) {
-    if (std::find(names.begin(), names.end(), name) == names.end()) {
-      std::string message = fmt::format("--only: scene {} has no asset \"{}\"", scene.name, name);
-      if (auto guess = closestMatch(name, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
-      message += fmt::format("; assets: {}", fmt::join(names, ", "));
-      throw usageError(message);
-    }
-    wanted.insert(name);
-  }
-  for (const AssetRequest& a : scene.assets) {
-    if (wanted.count(a.name)) out.push_back(&a);
-  }
-  return out;
-}
-
-// Bakes the assets on up to `jobs` threads; the first error (in scene order) is rethrown once all
-// workers are done, so no file is left half-written.
-std::vector<StoreEntry> bakeAll(const bake::AssetStore& store, const std::vector<const AssetRequest*>& assets,
+// Bakes the assets (in bake order: inputs first) on up to `jobs` threads, a level of the
+// dependency graph at a time; the first error (in that order) is rethrown once all workers are
+// done, so no file is left half-written and nothing is baked from a failed input.
+std::vector<StoreEntry> bakeAll(const bake::AssetStore& store, const bake::BakeScene& scene, const std::vector<size_t>& order,
                                 bool force, int jobs, Progress& progress) {
-  std::vector<StoreEntry> entries(assets.size());
-  std::vector<std::exception_ptr> errors(assets.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (size_t i = next++; i < assets.size(); i = next++) {
-      const AssetRequest& a = *assets[i];
-      progress.started(a.name);
-      try {
-        bake::GenerateContext ctx;
-        ctx.jobs = jobs;
-        entries[i] = store.fetch(*a.generator, a.recipe, ctx, force);
-        progress.finished(a.name, fmt::format("{} ({})", entries[i].cached ? "cached" : "baked",
-                                              formatSeconds(entries[i].bake_seconds)));
-      } catch (...) {
-        errors[i] = std::current_exception();
-        progress.finished(a.name, "failed");
-      }
+  std::map<size_t, size_t> position;  // scene index -> index in order
+  for (size_t k = 0; k < order.size(); ++k) position[order[k]] = k;
+  std::vector<int> level(order.size(), 0);
+  int levels = 0;
+  for (size_t k = 0; k < order.size(); ++k) {
+    for (const auto& [param, j] : scene.assets[order[k]].inputs) level[k] = std::max(level[k], level[position.at(j)] + 1);
+    levels = std::max(levels, level[k] + 1);
+  }
+  std::vector<StoreEntry> entries(order.size());
+  std::vector<std::exception_ptr> errors(order.size());
+  for (int l = 0; l < levels; ++l) {
+    std::vector<size_t> batch;
+    for (size_t k = 0; k < order.size(); ++k) {
+      if (level[k] == l) batch.push_back(k);
     }
-  };
-  size_t threads = std::min<size_t>(static_cast<size_t>(jobs), assets.size());
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    std::atomic<size_t> next{0};
+    auto worker = [&]() {
+      for (size_t b = next++; b < batch.size(); b = next++) {
+        const size_t k = batch[b];
+        const AssetRequest& a = scene.assets[order[k]];
+        progress.started(a.name);
+        try {
+          bake::GenerateContext ctx;
+          ctx.jobs = jobs;
+          ctx.locals = a.locals;
+          for (const auto& [param, j] : a.inputs) {
+            const size_t input = position.at(j);
+            if (errors[input]) throw runtimeError(fmt::format("input {} of {} failed", scene.assets[j].name, a.name));
+            ctx.inputs[param] = entries[input].files.at(0).path;
+          }
+          entries[k] = store.fetch(*a.generator, a.recipe, ctx, force);
+          progress.finished(a.name, fmt::format("{} ({})", entries[k].cached ? "cached" : "baked", formatSeconds(entries[k].bake_seconds)));
+        } catch (...) {
+          errors[k] = std::current_exception();
+          progress.finished(a.name, "failed");
+        }
+      }
+    };
+    size_t threads = std::min<size_t>(static_cast<size_t>(jobs), batch.size());
+    if (threads <= 1) {
+      worker();
+    } else {
+      std::vector<std::jthread> pool;
+      for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    }
   }
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
@@ -164,14 +160,16 @@ int runBake(const GlobalOptions& global, const BakeOptions& options) {
   auto start = std::chrono::steady_clock::now();
   ConfigDocument doc = options.scene ? loadConfigFile(*options.scene) : bake::defaultScene();
   bake::BakeScene scene = bake::readBakeScene(doc);
-  std::vector<const AssetRequest*> assets = selectAssets(scene, options.only);
+  const std::vector<size_t> order = bake::bakeOrder(scene, options.only);
+  std::vector<const AssetRequest*> assets;
+  for (size_t i : order) assets.push_back(&scene.assets[i]);
 
   bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
   int jobs = global.effectiveJobs();
   std::vector<StoreEntry> entries;
   {
     Progress progress(progressModeFor(global.progress, global.quiet, ::isatty(STDERR_FILENO) == 1), assets.size());
-    entries = bakeAll(store, assets, options.force, jobs, progress);
+    entries = bakeAll(store, scene, order, options.force, jobs, progress);
   }
   nlohmann::json index;
   if (options.export_dir) index = exportAssets(*options.export_dir, scene.name, assets, entries);

@@ -304,33 +304,56 @@ int64_t ConfigMap::integer(std::string_view key, int64_t lo, int64_t hi, std::op
   return value;
 }
 
-double ConfigMap::number(std::string_view key, double lo, double hi, std::optional<double> fallback) const {
+// Checks one node as a finite number in lo..hi; `where` names it in messages (key or key[i]).
+double ConfigMap::checkedNumber(const YAML::Node& node, std::string_view where, double lo, double hi) const {
   std::string expected = fmt::format("a finite number in {}..{}", numberText(lo), numberText(hi));
-  const YAML::Node* node = find(key);
-  if (!node) {
-    if (fallback) return *fallback;
-    node = &required(key, expected);
-  }
-  const std::string& s = node->IsScalar() ? node->Scalar() : std::string();
+  const std::string& s = node.IsScalar() ? node.Scalar() : std::string();
   double value = 0;
-  bool ok = isPlain(*node) && !s.empty();
+  bool ok = isPlain(node) && !s.empty();
   if (ok) {
     std::string lower = s;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
     static const std::set<std::string> kNonFinite = {".nan", ".inf", "-.inf", "+.inf", "nan", "inf", "-inf", "+inf",
                                                      "infinity", "-infinity", "+infinity"};
     if (kNonFinite.count(lower)) {
-      throw error(key, fmt::format("expected {}, got {} (NaN and infinity are not allowed)", expected, s));
+      throw configError(locationOf(state_->doc->name, node.Mark()), keyPath(where),
+                        fmt::format("expected {}, got {} (NaN and infinity are not allowed)", expected, s));
     }
     const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
     auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
     ok = ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(value);
   }
   if (!ok || value < lo || value > hi) {
-    std::string got = ok ? s : isPlain(*node) ? fmt::format("\"{}\"", s) : describe(*node);
-    throw error(key, fmt::format("expected {}, got {}", expected, got));
+    std::string got = ok ? s : isPlain(node) ? fmt::format("\"{}\"", s) : describe(node);
+    throw configError(locationOf(state_->doc->name, node.Mark()), keyPath(where), fmt::format("expected {}, got {}", expected, got));
   }
   return value;
+}
+
+double ConfigMap::number(std::string_view key, double lo, double hi, std::optional<double> fallback) const {
+  const YAML::Node* node = find(key);
+  if (!node) {
+    if (fallback) return *fallback;
+    node = &required(key, fmt::format("a finite number in {}..{}", numberText(lo), numberText(hi)));
+  }
+  return checkedNumber(*node, key, lo, hi);
+}
+
+std::vector<double> ConfigMap::numbers(std::string_view key, size_t count, double lo, double hi,
+                                       std::optional<std::vector<double>> fallback) const {
+  std::string expected = fmt::format("a sequence of {} finite numbers in {}..{}", count, numberText(lo), numberText(hi));
+  const YAML::Node* node = find(key);
+  if (!node) {
+    if (fallback) return *fallback;
+    node = &required(key, expected);
+  }
+  if (!node->IsSequence() || node->size() != count) {
+    throw error(key, fmt::format("expected {}, got {}", expected,
+                                 node->IsSequence() ? fmt::format("{} values", node->size()) : describe(*node)));
+  }
+  std::vector<double> out;
+  for (size_t i = 0; i < count; ++i) out.push_back(checkedNumber((*node)[i], fmt::format("{}[{}]", key, i), lo, hi));
+  return out;
 }
 
 bool ConfigMap::boolean(std::string_view key, std::optional<bool> fallback) const {

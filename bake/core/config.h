@@ -61,6 +61,9 @@ class ConfigMap {
 
   int64_t integer(std::string_view key, int64_t lo, int64_t hi, std::optional<int64_t> fallback = {}) const;
   double number(std::string_view key, double lo, double hi, std::optional<double> fallback = {}) const;
+  // A YAML sequence of exactly `count` numbers, each a finite number in lo..hi (colours, vectors).
+  std::vector<double> numbers(std::string_view key, size_t count, double lo, double hi,
+                              std::optional<std::vector<double>> fallback = {}) const;
   bool boolean(std::string_view key, std::optional<bool> fallback = {}) const;
   std::string string(std::string_view key, std::optional<std::string> fallback = {}) const;
   std::string choice(std::string_view key, const std::vector<std::string>& allowed,
@@ -77,6 +80,7 @@ class ConfigMap {
   static ConfigMap make(std::shared_ptr<const ConfigDocument> doc, const YAML::Node& node, std::string path,
                         SourceLocation where);
   const YAML::Node* find(std::string_view key) const;
+  double checkedNumber(const YAML::Node& node, std::string_view where, double lo, double hi) const;
   const YAML::Node& required(std::string_view key, const std::string& expected) const;
   std::shared_ptr<State> state_;
 };

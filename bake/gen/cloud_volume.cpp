@@ -312,7 +312,7 @@ Generator cloudVolumeGenerator() {
     }
     return out;
   };
-  g.check = [](const ConfigMap& map, Params& p) {
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
     const bool report = p["method"] == "report";
     for (const std::string& k : report ? kNubisKeys : kReportKeys) {
       if (map.has(k)) throw map.error(k, fmt::format("applies only to method {}; this asset uses method {}", report ? "nubis" : "report", p["method"].get<std::string>()));

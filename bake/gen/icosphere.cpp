@@ -199,7 +199,7 @@ Generator icosphereGenerator() {
       {"compression_level", ParamType::kInt, 7, "Draco compression level (0 fastest, 10 smallest)", "", 0, 10, {}},
   };
   g.outputs = [](const Params&) { return std::vector<std::string>{"drc", "glb"}; };
-  g.check = [](const ConfigMap& map, Params& p) {
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
     bool recursive_method = p["method"] == "recursive";
     const char* unused = recursive_method ? "frequency" : "level";
     if (map.has(unused)) {

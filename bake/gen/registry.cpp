@@ -26,7 +26,7 @@ std::vector<std::string> generatorNames() {
   return names;
 }
 
-Params readParams(const Generator& generator, const ConfigMap& map) {
+Params readParams(const Generator& generator, const ConfigMap& map, Params* locals) {
   Params params = Params::object();
   for (const ParamSpec& p : generator.params) {
     switch (p.type) {
@@ -46,9 +46,16 @@ Params readParams(const Generator& generator, const ConfigMap& map) {
       case ParamType::kChoice:
         params[p.name] = map.choice(p.name, p.choices, p.fallback.get<std::string>());
         break;
+      case ParamType::kColor:
+        params[p.name] = map.numbers(p.name, 3, p.min, p.max, p.fallback.get<std::vector<double>>());
+        break;
+      case ParamType::kAsset:
+        params[p.name] = p.fallback.is_null() ? map.string(p.name) : map.string(p.name, p.fallback.get<std::string>());
+        break;
     }
   }
-  if (generator.check) generator.check(map, params);
+  Params scratch = Params::object();
+  if (generator.check) generator.check(map, params, locals ? *locals : scratch);
   return params;
 }
 
@@ -69,6 +76,13 @@ std::string typeName(const ParamSpec& p) {
       for (const std::string& c : p.choices) s += (s.empty() ? "" : " \\| ") + c;
       return s;
     }
+    case ParamType::kColor:
+      return fmt::format("3 numbers {}..{}", p.min, p.max);
+    case ParamType::kAsset: {
+      std::string s;
+      for (const std::string& c : p.choices) s += (s.empty() ? "" : ", ") + c;
+      return "asset (" + s + ")";
+    }
   }
   return "";
 }
@@ -82,7 +96,7 @@ std::string schemaMarkdown() {
                        g.seeded ? " Uses the scene `seed` (or the asset's own `seed`)." : "");
     out += "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
     for (const ParamSpec& p : g.params) {
-      std::string def = p.fallback.is_string() ? p.fallback.get<std::string>() : p.fallback.dump();
+      std::string def = p.fallback.is_null() ? "required" : p.fallback.is_string() ? p.fallback.get<std::string>() : p.fallback.dump();
       out += fmt::format("| `{}` | {} | `{}` | {} | {} |\n", p.name, typeName(p), def, p.unit.empty() ? "-" : p.unit, p.doc);
     }
     out += "\n";

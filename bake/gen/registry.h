@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,7 +19,10 @@
 
 namespace dusk::bake {
 
-enum class ParamType { kInt, kFloat, kBool, kString, kChoice };
+// kColor: three numbers (a linear RGB colour or a vector) each in min..max. kAsset: the name of
+// another asset of the scene whose generator is one of `choices`; in the recipe it becomes that
+// asset's key, so a change upstream rebakes everything downstream.
+enum class ParamType { kInt, kFloat, kBool, kString, kChoice, kColor, kAsset };
 
 struct ParamSpec {
   std::string name;
@@ -28,11 +32,16 @@ struct ParamSpec {
   std::string unit;         // "m", "texels", "" ...
   double min = 0;           // kInt, kFloat: inclusive range
   double max = 0;
-  std::vector<std::string> choices;  // kChoice
+  std::vector<std::string> choices;  // kChoice: the values; kAsset: the allowed generators
 };
 
 struct GenerateContext {
   int jobs = 1;  // threads a generator may use; never changes the output
+  // kAsset parameters: the referenced asset's primary (first) file, by parameter name.
+  std::map<std::string, std::filesystem::path> inputs;
+  // What check() put in `locals`: facts of this machine (absolute paths) that are not part of
+  // the recipe, e.g. where a user's heightmap file is; the recipe holds its content hash.
+  nlohmann::json locals = nlohmann::json::object();
 };
 
 // Where a generator writes its files: file("drc") returns a path to write (a temp file the store
@@ -53,8 +62,9 @@ struct Generator {
   std::vector<ParamSpec> params;
   // Extensions of the files generate() writes for these params, in order.
   std::function<std::vector<std::string>(const Params&)> outputs;
-  // Cross-parameter checks beyond the schema's ranges; throws map.error(key, ...).
-  std::function<void(const ConfigMap& map, Params&)> check;
+  // Cross-parameter checks beyond the schema's ranges; throws map.error(key, ...). May add to the
+  // params (they are the recipe) and to locals (not part of the recipe, see GenerateContext).
+  std::function<void(const ConfigMap& map, Params& params, Params& locals)> check;
   std::function<void(const Params&, const GenerateContext&, ArtifactSink&)> generate;
   // Readable base name for --export, e.g. "icosphere_l5".
   std::function<std::string(const Params&)> exportName;
@@ -65,8 +75,9 @@ const Generator* findGenerator(std::string_view name);
 std::vector<std::string> generatorNames();
 
 // Reads every parameter of the schema from map (defaults for absent keys), runs the generator's
-// check, and returns the canonical parameter object. Unknown keys are left for map.finish().
-Params readParams(const Generator& generator, const ConfigMap& map);
+// check, and returns the canonical parameter object (kAsset parameters hold the asset name until
+// the scene resolves them). Unknown keys are left for map.finish().
+Params readParams(const Generator& generator, const ConfigMap& map, Params* locals = nullptr);
 
 // The parameter reference of every generator as Markdown (docs/config.md embeds it) or JSON.
 std::string schemaMarkdown();

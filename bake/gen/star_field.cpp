@@ -120,7 +120,7 @@ Generator starFieldGenerator() {
     if (p["equirect_width"].get<int>() > 0) out.push_back("equirect.exr");
     return out;
   };
-  g.check = [](const ConfigMap& map, Params& p) {
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
     if (p["shade_min"].get<double>() > p["shade_max"].get<double>()) {
       throw map.error("shade_min", fmt::format("must not exceed shade_max ({})", p["shade_max"].get<double>()));
     }

@@ -1,7 +1,9 @@
 #include "bake/store/scene.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <functional>
 #include <regex>
 
 namespace dusk {
@@ -34,7 +36,7 @@ AssetRequest readAsset(const ConfigMap& bake, const std::string& name, int64_t s
     // When the generator comes from the asset name, point at the asset, else at the key.
     throw map.has("generator") ? map.error("generator", message) : bake.error(name, message);
   }
-  Params params = readParams(*req.generator, map);
+  Params params = readParams(*req.generator, map, &req.locals);
   if (req.generator->seeded) {
     params["seed"] = map.integer("seed", 0, 4294967295LL, scene_seed);
   } else if (map.has("seed")) {
@@ -45,6 +47,42 @@ AssetRequest readAsset(const ConfigMap& bake, const std::string& name, int64_t s
   req.recipe.generator_version = req.generator->version;
   req.recipe.params = std::move(params);
   return req;
+}
+
+struct Reference {
+  SourceLocation where;
+  std::string key_path;
+};
+
+// Replaces every kAsset parameter's asset name by that asset's key, inputs first (depth first).
+void resolve(BakeScene& scene, size_t i, std::vector<int>& state, const std::map<std::pair<size_t, std::string>, Reference>& refs) {
+  if (state[i] == 2) return;
+  AssetRequest& req = scene.assets[i];
+  state[i] = 1;
+  for (const ParamSpec& p : req.generator->params) {
+    if (p.type != ParamType::kAsset) continue;
+    const Reference& ref = refs.at({i, p.name});
+    const std::string target = req.recipe.params[p.name].get<std::string>();
+    std::vector<std::string> names;
+    for (const AssetRequest& a : scene.assets) names.push_back(a.name);
+    auto it = std::find(names.begin(), names.end(), target);
+    if (it == names.end()) {
+      std::string message = fmt::format("no asset \"{}\" in this scene", target);
+      if (auto guess = closestMatch(target, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
+      throw configError(ref.where, ref.key_path, message);
+    }
+    const size_t j = static_cast<size_t>(it - names.begin());
+    const AssetRequest& input = scene.assets[j];
+    if (std::find(p.choices.begin(), p.choices.end(), input.generator->name) == p.choices.end()) {
+      throw configError(ref.where, ref.key_path, fmt::format("asset {} is made by {}; expected an asset made by {}", target,
+                                                             input.generator->name, fmt::join(p.choices, " or ")));
+    }
+    if (state[j] == 1) throw configError(ref.where, ref.key_path, fmt::format("asset {} depends on itself through {}", req.name, target));
+    resolve(scene, j, state, refs);
+    req.inputs[p.name] = j;
+    req.recipe.params[p.name] = scene.assets[j].recipe.key();
+  }
+  state[i] = 2;
 }
 
 }  // namespace
@@ -59,10 +97,47 @@ BakeScene readBakeScene(const ConfigDocument& doc) {
     if (key.rfind("x-", 0) == 0) root.has(key);
   }
   ConfigMap bake = root.map("bake");
-  for (const std::string& name : bake.keys()) scene.assets.push_back(readAsset(bake, name, scene.seed));
+  std::map<std::pair<size_t, std::string>, Reference> refs;
+  for (const std::string& name : bake.keys()) {
+    scene.assets.push_back(readAsset(bake, name, scene.seed));
+    ConfigMap asset = bake.map(name);
+    for (const ParamSpec& p : scene.assets.back().generator->params) {
+      if (p.type == ParamType::kAsset) refs[{scene.assets.size() - 1, p.name}] = {asset.location(p.name), asset.keyPath(p.name)};
+    }
+  }
   if (scene.assets.empty()) throw root.error("bake", "expected at least one asset");
+  std::vector<int> state(scene.assets.size(), 0);
+  for (size_t i = 0; i < scene.assets.size(); ++i) resolve(scene, i, state, refs);
   root.finish();
   return scene;
+}
+
+std::vector<size_t> bakeOrder(const BakeScene& scene, const std::vector<std::string>& only) {
+  std::vector<std::string> names;
+  for (const AssetRequest& a : scene.assets) names.push_back(a.name);
+  std::vector<bool> wanted(scene.assets.size(), only.empty());
+  for (const std::string& name : only) {
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+      std::string message = fmt::format("--only: scene {} has no asset \"{}\"", scene.name, name);
+      if (auto guess = closestMatch(name, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
+      message += fmt::format("; assets: {}", fmt::join(names, ", "));
+      throw usageError(message);
+    }
+    wanted[static_cast<size_t>(it - names.begin())] = true;
+  }
+  std::vector<size_t> order;
+  std::vector<bool> placed(scene.assets.size(), false);
+  std::function<void(size_t)> place = [&](size_t i) {
+    if (placed[i]) return;
+    for (const auto& [param, j] : scene.assets[i].inputs) place(j);
+    placed[i] = true;
+    order.push_back(i);
+  };
+  for (size_t i = 0; i < scene.assets.size(); ++i) {
+    if (wanted[i]) place(i);
+  }
+  return order;
 }
 
 ConfigDocument defaultScene() {

@@ -13,6 +13,7 @@
 // are unknown keys.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct AssetRequest {
   const Generator* generator = nullptr;
   Recipe recipe;
   SourceLocation where;
+  std::map<std::string, size_t> inputs;  // kAsset parameter -> index of the asset it names
+  nlohmann::json locals = nlohmann::json::object();  // see GenerateContext::locals
 };
 
 struct BakeScene {
@@ -36,6 +39,10 @@ struct BakeScene {
 
 // Reads the bake section of a scene; every problem is a config Error (exit 2).
 BakeScene readBakeScene(const ConfigDocument& doc);
+
+// The assets to bake for these names (all when empty), with everything they depend on, in an
+// order where every asset comes after its inputs; unknown names are a usage error naming them.
+std::vector<size_t> bakeOrder(const BakeScene& scene, const std::vector<std::string>& only);
 
 // The embedded default scene (configs/island.yaml).
 ConfigDocument defaultScene();
