@@ -22,7 +22,9 @@ add_library(dusk_bake STATIC
   noise/noise.cpp
   gen/cloud_volume.cpp
   gen/icosphere.cpp
+  gen/normal_map.cpp
   gen/star_field.cpp
+  gen/terrain.cpp
   io/draco_io.cpp
   io/exr_io.cpp
   io/gltf.cpp

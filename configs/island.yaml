@@ -35,3 +35,24 @@ bake:
     shape_cells: 4        # base Worley/Perlin cells (must divide shape_size)
     detail_size: 32       # texels
     curl_size: 128        # texels
+
+  # The island: 1024² heights in metres (2 m texels: a 2 km island), Perlin fBm with a radial
+  # falloff to the sea and 20 passes of thermal erosion.
+  island:
+    generator: island_heightmap
+    size: 1024            # texels
+    texel_size: 2.0       # m
+    height: 120.0         # m above sea level at most
+    erosion_iterations: 20
+
+  # Tangent-space normals of the island (OpenGL convention, half floats, with mips).
+  island_normals:
+    generator: normal_map
+    heightmap: island
+    mips: true
+
+  # The island as a mesh for other engines (every 4th sample: 256² vertices).
+  terrain:
+    generator: terrain_mesh
+    heightmap: island
+    stride: 4

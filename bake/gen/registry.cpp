@@ -4,12 +4,15 @@
 
 #include "bake/gen/cloud_volume.h"
 #include "bake/gen/icosphere.h"
+#include "bake/gen/normal_map.h"
 #include "bake/gen/star_field.h"
+#include "bake/gen/terrain.h"
 
 namespace dusk::bake {
 
 const std::vector<Generator>& generators() {
-  static const std::vector<Generator> kAll = {icosphereGenerator(), starFieldGenerator(), cloudVolumeGenerator()};
+  static const std::vector<Generator> kAll = {icosphereGenerator(),        starFieldGenerator(),    cloudVolumeGenerator(),
+                                                    islandHeightmapGenerator(), heightmapFileGenerator(), terrainMeshGenerator(), normalMapGenerator()};
   return kAll;
 }
 
@@ -41,7 +44,7 @@ Params readParams(const Generator& generator, const ConfigMap& map, Params* loca
         params[p.name] = map.boolean(p.name, p.fallback.get<bool>());
         break;
       case ParamType::kString:
-        params[p.name] = map.string(p.name, p.fallback.get<std::string>());
+        params[p.name] = p.fallback.is_null() ? map.string(p.name) : map.string(p.name, p.fallback.get<std::string>());
         break;
       case ParamType::kChoice:
         params[p.name] = map.choice(p.name, p.choices, p.fallback.get<std::string>());

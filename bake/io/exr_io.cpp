@@ -107,14 +107,18 @@ namespace {
 
 // The header and frame buffer of one image; `halves` keeps the converted data alive.
 void describe(const std::filesystem::path& path, const Image& image, const ExrOptions& options, Imf::Header& header,
-              Imf::FrameBuffer& frame, std::vector<Imath::half>& halves) {
+              Imf::FrameBuffer& frame, std::vector<Imath::half>& halves, const Image* display = nullptr) {
   const size_t nch = image.channels.size();
   if (image.width <= 0 || image.height <= 0 || nch == 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * nch) {
     throw runtimeError(fmt::format("cannot write {}: inconsistent image ({}x{}, {} channels, {} values)",
                                    path.string(), image.width, image.height, nch, image.pixels.size()));
   }
-  header = Imf::Header(image.width, image.height);
+  // Every part of a multi-part file shares the first part's display window (mip levels are smaller).
+  const Imath::Box2i data_window(Imath::V2i(0, 0), Imath::V2i(image.width - 1, image.height - 1));
+  const Imath::Box2i display_window =
+      display ? Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(display->width - 1, display->height - 1)) : data_window;
+  header = Imf::Header(display_window, data_window);
   header.compression() = compressionFor(options.compression, path);
   // OpenEXR converts between pixel types only when reading, so half data is converted here.
   if (options.half) halves.assign(image.pixels.begin(), image.pixels.end());
@@ -159,7 +163,7 @@ void writeExrPartsDirect(const std::filesystem::path& path, const std::vector<Ex
   std::vector<Imf::FrameBuffer> frames(parts.size());
   std::vector<std::vector<Imath::half>> halves(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) {
-    describe(path, parts[i].image, options, headers[i], frames[i], halves[i]);
+    describe(path, parts[i].image, options, headers[i], frames[i], halves[i], &parts[0].image);
     headers[i].setName(parts[i].name);
     headers[i].setType(Imf::SCANLINEIMAGE);
   }

@@ -30,8 +30,9 @@ void writeExrDirect(const std::filesystem::path& path, const Image& image, const
 // (pixel_type "half" when every channel is half). ExrOptions::half decides how a write stores it.
 Image readExr(const std::filesystem::path& path);
 
-// A multi-part EXR: one part per image (all the same size), each named and carrying its own dusk:*
-// attributes. Volumes are stored this way, one part per z slice (OpenEXR has no volumes).
+// A multi-part EXR: one part per image, each named and carrying its own dusk:* attributes; all
+// parts share the first part's display window (a smaller part, e.g. a mip level, has a smaller
+// data window at the origin). Volumes are stored this way, one part per z slice (OpenEXR has no volumes).
 struct ExrPart {
   std::string name;
   Image image;

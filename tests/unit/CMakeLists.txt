@@ -11,6 +11,7 @@ add_executable(dusk_unit_tests
   test_noise.cpp
   test_scene.cpp
   test_star_field.cpp
+  test_terrain.cpp
   test_support.cpp)
 target_link_libraries(dusk_unit_tests PRIVATE dusk_bake OpenEXR::OpenEXR GTest::gtest_main GTest::gmock dusk_warnings)
 target_compile_definitions(dusk_unit_tests PRIVATE DUSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
