@@ -22,7 +22,9 @@ add_library(dusk_bake STATIC
   noise/noise.cpp
   gen/cloud_volume.cpp
   gen/icosphere.cpp
+  gen/materials.cpp
   gen/normal_map.cpp
+  gen/sky_gradient.cpp
   gen/star_field.cpp
   gen/terrain.cpp
   io/draco_io.cpp

@@ -56,3 +56,30 @@ bake:
     generator: terrain_mesh
     heightmap: island
     stride: 4
+
+  # The sky dome's colour gradient: time of day along x (day, sunset at 0.5, night), zenith to
+  # horizon along y, alpha 0 at night so the stars show through. Colours are linear Rec.709.
+  sky:
+    generator: sky_gradient
+    width: 256            # texels (time of day)
+    height: 128           # texels (zenith to horizon)
+    sunset: 0.5
+    night_alpha: 0.0
+
+  # Terrain material layers (sand, grass, rock, snow): 512² tileable albedo and normals each.
+  materials:
+    generator: terrain_materials
+    size: 512             # texels
+
+  # Grass blade texture: 4 tuft variants side by side, 12 blades each, 512x256.
+  grass:
+    generator: grass_blades
+    width: 512
+    height: 256
+    variants: 4
+
+  # Calm water: 128² normals, 32 frames of a seamless loop.
+  water:
+    generator: water_normals
+    size: 128
+    frames: 32

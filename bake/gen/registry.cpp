@@ -4,7 +4,9 @@
 
 #include "bake/gen/cloud_volume.h"
 #include "bake/gen/icosphere.h"
+#include "bake/gen/materials.h"
 #include "bake/gen/normal_map.h"
+#include "bake/gen/sky_gradient.h"
 #include "bake/gen/star_field.h"
 #include "bake/gen/terrain.h"
 
@@ -12,7 +14,9 @@ namespace dusk::bake {
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> kAll = {icosphereGenerator(),        starFieldGenerator(),    cloudVolumeGenerator(),
-                                                    islandHeightmapGenerator(), heightmapFileGenerator(), terrainMeshGenerator(), normalMapGenerator()};
+                                                    islandHeightmapGenerator(), heightmapFileGenerator(), terrainMeshGenerator(), normalMapGenerator(),
+                                                    skyGradientGenerator(), terrainMaterialsGenerator(), grassBladesGenerator(),
+                                                    waterNormalsGenerator()};
   return kAll;
 }
 

@@ -8,6 +8,7 @@ add_executable(dusk_unit_tests
   test_atomic_file.cpp
   test_icosphere.cpp
   test_exr_io.cpp
+  test_materials.cpp
   test_noise.cpp
   test_scene.cpp
   test_star_field.cpp

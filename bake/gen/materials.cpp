@@ -1,0 +1,307 @@
+// Terrain material layers, grass blades and water normals. See materials.h.
+#include "bake/gen/materials.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "bake/core/hash.h"
+#include "bake/core/parallel.h"
+#include "bake/io/exr_io.h"
+#include "bake/noise/noise.h"
+#include "bake/noise/random.h"
+
+namespace dusk::bake {
+
+namespace {
+
+using noise::Fbm;
+using noise::FbmParams;
+
+// Signed xyz normals (OpenGL: y north = up in the image) of a periodic height field.
+void normalsOf(const std::vector<float>& h, int n, float strength, float* out, size_t stride) {
+  auto at = [&](int x, int y) { return h[static_cast<size_t>((y + n) % n) * n + static_cast<size_t>((x + n) % n)]; };
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      const float gx = 0.5f * strength * (at(x + 1, y) - at(x - 1, y));
+      const float grow = 0.5f * strength * (at(x, y + 1) - at(x, y - 1));
+      const float nx = -gx, ny = grow, len = std::sqrt(nx * nx + ny * ny + 1.0f);
+      float* px = out + (static_cast<size_t>(y) * n + x) * stride;
+      px[0] = nx / len;
+      px[1] = ny / len;
+      px[2] = 1.0f / len;
+    }
+  }
+}
+
+template <typename NoiseT>
+std::vector<float> fbmField(uint64_t seed, int n, int cells, int octaves, int jobs, bool perlin) {
+  FbmParams fp;
+  fp.octaves = octaves;
+  auto make = [&](int o, int scale) { return NoiseT(noise::hash(seed, o), cells * scale, cells * scale); };
+  Fbm<NoiseT, decltype(make)> fbm(fp, make);
+  std::vector<float> h(static_cast<size_t>(n) * n);
+  const float s = static_cast<float>(cells) / static_cast<float>(n);
+  parallelFor(static_cast<size_t>(n), jobs, [&](size_t y) {
+    float* row = &h[y * static_cast<size_t>(n)];
+    fbm.row(0.5f * s, s, n, row, (static_cast<float>(y) + 0.5f) * s);
+    if (perlin) {
+      for (int x = 0; x < n; ++x) row[x] = std::clamp(0.5f + 0.7f * row[x], 0.0f, 1.0f);
+    }
+  });
+  return h;
+}
+
+// The layer's height field in 0..1 (see materials.h for what each layer uses).
+std::vector<float> layerHeight(const std::string& name, int n, uint64_t seed, int jobs) {
+  const uint64_t s = noise::hash(seed, static_cast<int64_t>(hashBytes(name).low & 0xffff));  // not std::hash: it is not portable
+  if (name == "sand") {
+    std::vector<float> h = fbmField<noise::ValueNoise2>(s, n, 16, 4, jobs, false);
+    // Wind ripples: a periodic sine across the tile, bent by the noise.
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        float& v = h[static_cast<size_t>(y) * n + x];
+        const float phase = 2.0f * 3.14159265f * (12.0f * static_cast<float>(y) / static_cast<float>(n) + 1.5f * v);
+        v = 0.6f * v + 0.4f * (0.5f + 0.5f * std::sin(phase));
+      }
+    }
+    return h;
+  }
+  if (name == "grass") return fbmField<noise::PerlinNoise2>(s, n, 8, 5, jobs, true);
+  if (name == "rock") {
+    std::vector<float> h = fbmField<noise::PerlinNoise2>(s, n, 4, 5, jobs, true);
+    noise::WorleyNoise2 cracks(noise::hash(s, 7), 6, 6);
+    const float k = 6.0f / static_cast<float>(n);
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        noise::WorleyResult w = cracks((x + 0.5f) * k, (y + 0.5f) * k);
+        float& v = h[static_cast<size_t>(y) * n + x];
+        v = 0.55f * v + 0.45f * std::clamp((w.f2 - w.f1) * 3.0f, 0.0f, 1.0f);
+      }
+    }
+    return h;
+  }
+  return fbmField<noise::ValueNoise2>(s, n, 4, 3, jobs, false);  // snow
+}
+
+std::array<float, 3> colorOf(const Params& j, const std::string& key) {
+  auto v = j[key].get<std::vector<double>>();
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+nlohmann::json jsonColor(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
+
+const std::vector<MaterialLayer>& defaultLayers() {
+  // Colours: linear Rec.709 albedos of dry sand, grass, grey rock and snow; specular as the
+  // report's (intensity, shininess) pairs.
+  static const std::vector<MaterialLayer> kLayers = {
+      {"sand", {0.55f, 0.45f, 0.30f}, 0.25f, 2.0f, 0.05f, 4.0f},
+      {"grass", {0.10f, 0.22f, 0.05f}, 0.45f, 3.0f, 0.08f, 8.0f},
+      {"rock", {0.30f, 0.28f, 0.26f}, 0.50f, 6.0f, 0.15f, 16.0f},
+      {"snow", {0.85f, 0.87f, 0.90f}, 0.08f, 1.5f, 0.45f, 32.0f},
+  };
+  return kLayers;
+}
+
+}  // namespace
+
+Image materialLayer(const MaterialLayer& layer, int size, uint64_t seed, int jobs) {
+  std::vector<float> h = layerHeight(layer.name, size, seed, jobs);
+  Image img;
+  img.width = img.height = size;
+  img.channels = {"albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z"};
+  img.pixels.resize(img.pixelCount() * 6);
+  for (size_t i = 0; i < h.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      img.pixels[i * 6 + c] = std::clamp(layer.color[c] * (1.0f + layer.variation * (h[i] - 0.5f)), 0.0f, 1.0f);
+    }
+  }
+  normalsOf(h, size, layer.bump, img.pixels.data() + 3, 6);
+  return img;
+}
+
+Image grassBlades(const GrassParams& p) {
+  Image img;
+  img.width = p.width;
+  img.height = p.height;
+  img.channels = {"R", "G", "B", "A"};
+  std::vector<float> premul(img.pixelCount() * 4, 0.0f);
+  noise::Rng rng(noise::hash(p.seed, 0x96a55));
+  const float column = static_cast<float>(p.width) / static_cast<float>(p.variants);
+  for (int v = 0; v < p.variants; ++v) {
+    for (int b = 0; b < p.blades; ++b) {
+      const float x0 = column * (static_cast<float>(v) + 0.15f + 0.7f * rng.uniform());
+      const float blade_h = static_cast<float>(p.height) * (0.55f + 0.43f * rng.uniform());
+      const float lean = column * 0.35f * (2.0f * rng.uniform() - 1.0f);
+      const float half_w = std::max(1.0f, column * (0.02f + 0.03f * rng.uniform()));
+      const float shade = 0.75f + 0.5f * rng.uniform();
+      for (int y = 0; y < p.height; ++y) {
+        const float t = (static_cast<float>(p.height) - (static_cast<float>(y) + 0.5f)) / blade_h;  // 0 at the bottom, 1 at the tip
+        if (t < 0.0f || t > 1.0f) continue;
+        const float cx = x0 + lean * t * t, w = half_w * (1.0f - t);
+        const int xa = std::max(0, static_cast<int>(std::floor(cx - w - 1))), xb = std::min(p.width - 1, static_cast<int>(std::ceil(cx + w + 1)));
+        for (int x = xa; x <= xb; ++x) {
+          const float cover = std::clamp(w + 0.5f - std::fabs(static_cast<float>(x) + 0.5f - cx), 0.0f, 1.0f);
+          if (cover <= 0) continue;
+          float* px = &premul[(static_cast<size_t>(y) * p.width + x) * 4];
+          for (int c = 0; c < 3; ++c) {
+            const float col = std::clamp(shade * (p.base_color[c] + (p.tip_color[c] - p.base_color[c]) * t), 0.0f, 1.0f);
+            px[c] = col * cover + px[c] * (1.0f - cover);  // "over", premultiplied
+          }
+          px[3] = cover + px[3] * (1.0f - cover);
+        }
+      }
+    }
+  }
+  img.pixels = std::move(premul);  // associated alpha, as OpenEXR defines RGBA
+  return img;
+}
+
+std::vector<Image> waterNormals(const WaterParams& p) {
+  FbmParams fp;
+  fp.octaves = p.octaves;
+  auto make = [&](int o, int scale) { return noise::PerlinNoise3(noise::hash(p.seed, 0x3a7e, o), p.cells * scale, p.cells * scale, p.time_cells * scale); };
+  Fbm<noise::PerlinNoise3, decltype(make)> fbm(fp, make);
+  std::vector<Image> frames(static_cast<size_t>(p.frames));
+  const float s = static_cast<float>(p.cells) / static_cast<float>(p.size);
+  parallelFor(frames.size(), p.jobs, [&](size_t t) {
+    const float z = (static_cast<float>(t) + 0.5f) * static_cast<float>(p.time_cells) / static_cast<float>(p.frames);
+    std::vector<float> h(static_cast<size_t>(p.size) * p.size);
+    for (int y = 0; y < p.size; ++y) fbm.row(0.5f * s, s, p.size, &h[static_cast<size_t>(y) * p.size], (static_cast<float>(y) + 0.5f) * s, z);
+    Image& img = frames[t];
+    img.width = img.height = p.size;
+    img.channels = {"R", "G", "B"};
+    img.pixels.resize(img.pixelCount() * 3);
+    normalsOf(h, p.size, p.strength, img.pixels.data(), 3);
+  });
+  return frames;
+}
+
+Generator terrainMaterialsGenerator() {
+  Generator g;
+  g.name = "terrain_materials";
+  g.version = 1;
+  g.seeded = true;
+  g.summary = "Tileable sand, grass, rock and snow layers (albedo and normals) as one multi-part EXR with each layer's specular intensity and shininess.";
+  g.params = {{"size", ParamType::kInt, 512, "width and height of every layer", "texels", 64, 4096, {}}};
+  for (const MaterialLayer& l : defaultLayers()) {
+    g.params.push_back({l.name + "_color", ParamType::kColor, jsonColor(l.color), l.name + " albedo, linear Rec.709", "", 0.0, 1.0, {}});
+    g.params.push_back({l.name + "_variation", ParamType::kFloat, l.variation, l.name + " albedo variation with the height field", "", 0.0, 2.0, {}});
+    g.params.push_back({l.name + "_bump", ParamType::kFloat, l.bump, l.name + " normal strength (height units per texel)", "", 0.0, 100.0, {}});
+    g.params.push_back({l.name + "_specular", ParamType::kFloat, l.specular, l.name + " specular intensity", "", 0.0, 1.0, {}});
+    g.params.push_back({l.name + "_shininess", ParamType::kFloat, l.shininess, l.name + " specular exponent", "", 1.0, 512.0, {}});
+  }
+  g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
+  g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    std::vector<io::ExrPart> parts;
+    for (MaterialLayer l : defaultLayers()) {
+      l.color = colorOf(j, l.name + "_color");
+      l.variation = j[l.name + "_variation"].get<float>();
+      l.bump = j[l.name + "_bump"].get<float>();
+      l.specular = j[l.name + "_specular"].get<float>();
+      l.shininess = j[l.name + "_shininess"].get<float>();
+      Image img = materialLayer(l, j["size"], j["seed"].get<uint64_t>(), ctx.jobs);
+      img.attributes = {{"generator", std::string("terrain_materials")}, {"layer", l.name},
+                        {"specular_intensity", l.specular}, {"shininess", l.shininess},
+                        {"color_space", std::string("linear Rec.709")}, {"normal_convention", std::string("opengl, signed xyz")}};
+      parts.push_back({l.name, std::move(img)});
+    }
+    io::ExrOptions half;
+    half.half = true;
+    io::writeExrPartsDirect(sink.file("exr"), parts, half);
+  };
+  g.exportName = [](const Params& p) { return fmt::format("terrain_materials_{}", p["size"].get<int>()); };
+  return g;
+}
+
+Generator grassBladesGenerator() {
+  Generator g;
+  g.name = "grass_blades";
+  g.version = 1;
+  g.seeded = true;
+  g.summary = "Grass blade texture: variants side by side, tapered curved blades with anti-aliased alpha, RGBA half EXR (premultiplied, as OpenEXR defines).";
+  GrassParams d;
+  g.params = {
+      {"width", ParamType::kInt, d.width, "texture width (all variants)", "texels", 16, 8192, {}},
+      {"height", ParamType::kInt, d.height, "texture height", "texels", 16, 8192, {}},
+      {"variants", ParamType::kInt, d.variants, "tuft variants, side by side", "", 1, 16, {}},
+      {"blades", ParamType::kInt, d.blades, "blades per variant", "", 1, 256, {}},
+      {"base_color", ParamType::kColor, jsonColor(d.base_color), "colour at the root, linear Rec.709", "", 0.0, 1.0, {}},
+      {"tip_color", ParamType::kColor, jsonColor(d.tip_color), "colour at the tip", "", 0.0, 1.0, {}},
+  };
+  g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
+    if (p["width"].get<int>() < 8 * p["variants"].get<int>()) {
+      throw map.error("variants", fmt::format("{} variants need a width of at least {}", p["variants"].get<int>(), 8 * p["variants"].get<int>()));
+    }
+  };
+  g.generate = [](const Params& j, const GenerateContext&, ArtifactSink& sink) {
+    GrassParams p;
+    p.seed = j["seed"].get<uint64_t>();
+    p.width = j["width"];
+    p.height = j["height"];
+    p.variants = j["variants"];
+    p.blades = j["blades"];
+    p.base_color = colorOf(j, "base_color");
+    p.tip_color = colorOf(j, "tip_color");
+    Image img = grassBlades(p);
+    img.attributes = {{"generator", std::string("grass_blades")}, {"variants", p.variants}, {"alpha", std::string("premultiplied; discard below 0.5")},
+                      {"color_space", std::string("linear Rec.709")}};
+    io::ExrOptions half;
+    half.half = true;
+    io::writeExrDirect(sink.file("exr"), img, half);
+  };
+  g.exportName = [](const Params& p) { return fmt::format("grass_blades_{}", p["variants"].get<int>()); };
+  return g;
+}
+
+Generator waterNormalsGenerator() {
+  Generator g;
+  g.name = "water_normals";
+  g.version = 1;
+  g.seeded = true;
+  g.summary = "Animated tileable water normals: a volume whose z is time, tileable in x, y and time, one EXR part per frame.";
+  WaterParams d;
+  g.params = {
+      {"size", ParamType::kInt, d.size, "width and height of a frame", "texels", 16, 2048, {}},
+      {"frames", ParamType::kInt, d.frames, "time slices of one loop", "", 2, 512, {}},
+      {"cells", ParamType::kInt, d.cells, "Perlin cells across a frame (divides size)", "cells", 1, 64, {}},
+      {"time_cells", ParamType::kInt, d.time_cells, "Perlin cells along one loop of time", "cells", 1, 64, {}},
+      {"octaves", ParamType::kInt, d.octaves, "fBm octaves", "", 1, 8, {}},
+      {"strength", ParamType::kFloat, d.strength, "normal strength (noise units per texel, times size / cells)", "", 0.0, 100.0, {}},
+  };
+  g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
+    if (p["size"].get<int>() % p["cells"].get<int>() != 0) {
+      throw map.error("cells", fmt::format("{} cells do not divide size {}", p["cells"].get<int>(), p["size"].get<int>()));
+    }
+  };
+  g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    WaterParams p;
+    p.seed = j["seed"].get<uint64_t>();
+    p.size = j["size"];
+    p.frames = j["frames"];
+    p.cells = j["cells"];
+    p.time_cells = j["time_cells"];
+    p.octaves = j["octaves"];
+    // Strength per texel in noise units: scale by texels per cell so it does not depend on size.
+    p.strength = j["strength"].get<float>() * static_cast<float>(p.size) / static_cast<float>(p.cells);
+    p.jobs = ctx.jobs;
+    std::vector<Image> frames = waterNormals(p);
+    std::vector<io::ExrPart> parts;
+    for (size_t t = 0; t < frames.size(); ++t) {
+      frames[t].attributes = {{"generator", std::string("water_normals")}, {"frame", static_cast<int>(t)},
+                              {"volume_size", fmt::format("{} {} {}", p.size, p.size, p.frames)},
+                              {"channels", std::string("R, G, B: tangent-space normal xyz (opengl), signed")},
+                              {"time", std::string("z = frame; loops: frame N equals frame 0")}};
+      parts.push_back({fmt::format("frame_{:03d}", t), std::move(frames[t])});
+    }
+    io::ExrOptions half;
+    half.half = true;
+    io::writeExrPartsDirect(sink.file("exr"), parts, half);
+  };
+  g.exportName = [](const Params& p) { return fmt::format("water_normals_{}", p["size"].get<int>()); };
+  return g;
+}
+
+}  // namespace dusk::bake
