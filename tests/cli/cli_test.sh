@@ -9,6 +9,33 @@ CASE=$3
 WORK=$(mktemp -d /tmp/dusk-cli.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
+# A PLY reader for the interop case (draco_decoder writes binary little-endian PLY).
+cat > ply_check.py <<'PY'
+import struct
+def ply_summary(path):
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode().splitlines()
+    n_vertices = n_faces = 0
+    props = 0
+    element = None
+    for line in header:
+        w = line.split()
+        if w[:1] == ["element"]:
+            element = w[1]
+            if element == "vertex": n_vertices = int(w[2])
+            if element == "face": n_faces = int(w[2])
+        elif w[:1] == ["property"] and element == "vertex":
+            assert w[1] == "float", line
+            props += 1
+    lo = [float("inf")] * 3
+    hi = [float("-inf")] * 3
+    for i in range(n_vertices):
+        xyz = struct.unpack_from("<3f", data, end + i * 4 * props)
+        lo = [min(a, b) for a, b in zip(lo, xyz)]
+        hi = [max(a, b) for a, b in zip(hi, xyz)]
+    return n_vertices, n_faces, lo, hi
+PY
 export DUSK_CACHE="$WORK/cache"
 unset XDG_CACHE_HOME
 
@@ -417,6 +444,99 @@ case_golden_harness() {
   bash "$harness" "$DUSK" star_field case/scene.yaml case/ref "$WORK/g4" thresholds.txt > g4.txt 2>&1 || { cat g4.txt; fail "thresholds file not applied"; }
   if bash "$harness" "$DUSK" star_field case/scene.yaml case/missing "$WORK/g5" > g5.txt 2>&1; then fail "a case without references passed"; fi
   contains g5.txt "scripts/update-goldens.sh star_field"
+}
+
+# Every file dusk writes, read by the reference tools: draco_decoder for .drc, the Khronos glTF
+# validator for .glb (plus a decode of its Draco payload), exrheader and OpenImageIO for .exr.
+case_interop() {
+  cat > interop.yaml <<'YAML'
+seed: 5
+bake:
+  dome: {generator: icosphere, level: 3}
+  dome_plain: {generator: icosphere, method: frequency, frequency: 5, glb: uncompressed}
+  island: {generator: island_heightmap, size: 128, erosion_iterations: 2}
+  normals: {generator: normal_map, heightmap: island, mips: true}
+  terrain: {generator: terrain_mesh, heightmap: island, stride: 8}
+  terrain_plain: {generator: terrain_mesh, heightmap: island, stride: 16, glb: uncompressed}
+  stars: {generator: star_field, size: 64, count: 100, equirect_width: 128, equirect_stars: 500}
+  clouds: {generator: cloud_volume, shape_size: 16, shape_cells: 2, detail_size: 8, detail_cells: 2, curl_size: 16}
+  clouds_report: {generator: cloud_volume, method: report, size: 16, cells: 4, layers: 2}
+  sky: {generator: sky_gradient, width: 32, height: 16}
+  materials: {generator: terrain_materials, size: 64}
+  grass: {generator: grass_blades, width: 128, height: 64}
+  water: {generator: water_normals, size: 16, frames: 4}
+YAML
+  run 0 bake interop.yaml --export out
+  command -v draco_decoder >/dev/null || fail "draco_decoder (package draco) is needed"
+  command -v exrheader >/dev/null || fail "exrheader (package openexr) is needed"
+  for drc in out/*.drc; do
+    draco_decoder -i "$drc" -o "$drc.ply" > decode.log 2>&1 || { cat decode.log; fail "draco_decoder cannot decode $drc"; }
+    "$DUSK" info "$drc" --json > info.json
+    python3 - "$drc.ply" <<'PY' || fail "draco_decoder and dusk disagree on $drc"
+import json, sys
+from ply_check import ply_summary
+n_vertices, n_faces, lo, hi = ply_summary(sys.argv[1])
+d = json.load(open("info.json"))
+assert (n_vertices, n_faces) == (d["vertices"], d["faces"]), ((n_vertices, n_faces), d)
+for a, b in zip(lo + hi, d["bounds"]["min"] + d["bounds"]["max"]):
+    assert abs(a - b) < 1e-3 * max(1.0, abs(b)), (lo, hi, d["bounds"])
+PY
+  done
+  for exr in out/*.exr; do
+    exrheader "$exr" > /dev/null 2>&1 || fail "exrheader cannot read $exr"
+    idiff -a "$exr" "$exr" > idiff.log 2>&1 || { cat idiff.log; fail "OpenImageIO cannot read every part of $exr"; }
+  done
+  # glTF: every .glb through the Khronos validator, and each Draco payload through draco_decoder.
+  for glb in out/*.glb; do
+    python3 - "$glb" <<'PY' || fail "the Draco payload of $glb does not match its accessors"
+import json, os, struct, subprocess, sys
+from ply_check import ply_summary
+data = open(sys.argv[1], "rb").read()
+magic, version, length = struct.unpack_from("<III", data, 0)
+assert magic == 0x46546C67 and version == 2 and length == len(data)
+jlen, jtype = struct.unpack_from("<II", data, 12)
+gltf = json.loads(data[20:20 + jlen])
+bin_start = 20 + jlen + 8
+prim = gltf["meshes"][0]["primitives"][0]
+ext = prim.get("extensions", {}).get("KHR_draco_mesh_compression")
+if ext is None:
+    sys.exit(0)
+view = gltf["bufferViews"][ext["bufferView"]]
+payload = data[bin_start + view.get("byteOffset", 0): bin_start + view.get("byteOffset", 0) + view["byteLength"]]
+drc = sys.argv[1] + ".payload.drc"
+open(drc, "wb").write(payload)
+subprocess.run(["draco_decoder", "-i", drc, "-o", drc + ".ply"], check=True, capture_output=True)
+n_vertices, n_faces, lo, hi = ply_summary(drc + ".ply")
+pos = gltf["accessors"][prim["attributes"]["POSITION"]]
+assert n_vertices == pos["count"], (n_vertices, pos["count"])
+assert n_faces * 3 == gltf["accessors"][prim["indices"]]["count"], n_faces
+for a, b in zip(lo + hi, pos["min"] + pos["max"]):
+    assert abs(a - b) < 1e-3 * max(1.0, abs(b)), (lo, hi, pos["min"], pos["max"])
+PY
+  done
+  npm_dir="${DUSK_TEST_NPM:-$HOME/.cache/dusk-test/npm}"
+  if [[ ! -d "$npm_dir/node_modules/gltf-validator" ]]; then
+    if ! command -v npm >/dev/null || ! npm install --silent --no-audit --no-fund --prefix "$npm_dir" gltf-validator@2.0.0-dev.3.10 > npm.log 2>&1; then
+      echo "SKIP: the Khronos glTF validator (npm gltf-validator) cannot be installed here: $(tail -1 npm.log 2>/dev/null || echo 'no npm')"
+      exit 77
+    fi
+  fi
+  cat > validate.js <<'JS'
+const fs = require("fs");
+const validator = require(process.argv[2]);
+(async () => {
+  let bad = 0;
+  for (const file of process.argv.slice(3)) {
+    const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)));
+    console.log(`${file}: ${report.issues.numErrors} errors, ${report.issues.numWarnings} warnings`);
+    for (const m of report.issues.messages) if (m.severity === 0) console.log(`  ${m.code} ${m.pointer || ""} ${m.message}`);
+    if (report.issues.numErrors > 0) bad++;
+  }
+  process.exit(bad ? 1 : 0);
+})();
+JS
+  node validate.js "$npm_dir/node_modules/gltf-validator" out/*.glb > validator.txt 2>&1 || { cat validator.txt; fail "the glTF validator found errors"; }
+  cat validator.txt
 }
 
 "case_$CASE"
