@@ -11,10 +11,12 @@
 #include <regex>
 #include <set>
 
+#include "bake/core/atomic_file.h"
 #include "bake/core/compare.h"
 #include "bake/core/error.h"
 #include "bake/core/flip.h"
 #include "bake/core/parallel.h"
+#include "bake/io/exr_io.h"
 #include "bake/io/image_io.h"
 #include "cli/commands.h"
 
@@ -101,6 +103,8 @@ struct PairResult {
   std::string missing;  // "A" or "B" when the file is absent on that side
   std::string error;    // unreadable input
   CompareResult compare;
+  std::vector<std::pair<std::string, CompareResult>> parts;  // multi-part EXRs, per part
+  std::string note;
   std::optional<FlipResult> flip;
   Verdict verdict = Verdict::kPass;
   std::vector<std::string> problems;
@@ -152,6 +156,45 @@ void writeDiffImage(const fs::path& out, const Image& a, const Image& b, const P
   io::writeImage(out, img, w);
 }
 
+// Multi-part EXRs (volume slices, mip levels, material layers): part by part, combined.
+void compareParts(const Job& job, PairResult& r, const std::optional<fs::path>& out) {
+  auto fa = std::async(std::launch::async, [&] { return io::readExrParts(r.a); });
+  std::vector<io::ExrPart> pb = io::readExrParts(r.b);
+  std::vector<io::ExrPart> pa = fa.get();
+  std::vector<std::string> na, nb;
+  for (const auto& p : pa) na.push_back(p.name);
+  for (const auto& p : pb) nb.push_back(p.name);
+  if (na != nb) {
+    r.compare.comparable = false;
+    r.verdict = Verdict::kFail;
+    r.problems.push_back(fmt::format("part mismatch: A has {} parts ({}), B has {} ({})", na.size(), fmt::join(na, ","), nb.size(), fmt::join(nb, ",")));
+    return;
+  }
+  std::vector<CompareResult> results;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    results.push_back(compareImages(pa[i].image, pb[i].image, job.compare));
+    r.parts.emplace_back(na[i], results.back());
+  }
+  r.compare = combineParts(results, na, job.options.thresholds);
+  r.verdict = r.compare.verdict;
+  r.problems = r.compare.problems;
+  if (job.options.flip) r.note = fmt::format("FLIP skipped: it compares single-part images, this file has {} parts", pa.size());
+  if (out && r.compare.comparable) {
+    if (out->extension() == ".exr") {
+      std::vector<io::ExrPart> diffs;
+      for (size_t i = 0; i < pa.size(); ++i) diffs.push_back({na[i], differenceImage(pa[i].image, pb[i].image, job.compare, job.options.out_scale)});
+      io::ExrOptions half;
+      half.half = true;
+      AtomicFile file(*out);
+      io::writeExrPartsDirect(file.tempPath(), diffs, half);
+      file.commit();
+    } else {
+      PairResult first = r;
+      writeDiffImage(*out, pa[0].image, pb[0].image, first, job);
+    }
+  }
+}
+
 PairResult comparePair(const Job& job, const std::string& name, const fs::path& a, const fs::path& b,
                        const std::optional<fs::path>& out) {
   auto start = std::chrono::steady_clock::now();
@@ -165,6 +208,18 @@ PairResult comparePair(const Job& job, const std::string& name, const fs::path& 
     r.missing = !has_a ? "A" : "B";
     r.verdict = Verdict::kFail;
     r.problems.push_back(fmt::format("missing in {}: {}", r.missing, (!has_a ? a : b).string()));
+    return r;
+  }
+  try {
+    if (io::isExrFile(a) && io::isExrFile(b) && (io::inspectExr(a).size() > 1 || io::inspectExr(b).size() > 1)) {
+      compareParts(job, r, out);
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return r;
+    }
+  } catch (const Error& e) {
+    r.error = e.what();
+    r.verdict = Verdict::kFail;
+    r.problems.push_back(r.error);
     return r;
   }
   Image ia, ib;
@@ -225,6 +280,7 @@ nlohmann::json toJson(const PairResult& r) {
     j["rms"] = c.rms;
     j["psnr"] = num(c.psnr);
     j["max"] = {{"error", c.max}, {"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}, {"a", c.max_a}, {"b", c.max_b}};
+    if (!c.max_part.empty()) j["max"]["part"] = c.max_part;
     j["pixels"] = c.pixels;
     j["warn_pixels"] = c.nwarn;
     j["warn_percent"] = c.warnPercent();
@@ -233,6 +289,14 @@ nlohmann::json toJson(const PairResult& r) {
     j["nonfinite"] = {{"a_pixels", c.nonfinite_a}, {"b_pixels", c.nonfinite_b}, {"differing_pixels", c.nonfinite_pixels}};
     j["per_channel"] = per;
   }
+  if (!r.parts.empty()) {
+    j["parts"] = nlohmann::json::array();
+    for (const auto& [name, pc] : r.parts) {
+      j["parts"].push_back({{"name", name}, {"verdict", verdictName(pc.verdict)}, {"mean", pc.mean}, {"max", pc.max},
+                            {"fail_pixels", pc.nfail}, {"warn_pixels", pc.nwarn}});
+    }
+  }
+  if (!r.note.empty()) j["note"] = r.note;
   if (r.flip) {
     j["flip"] = {{"mode", r.flip->hdr ? "hdr" : "ldr"}, {"mean", r.flip->mean}, {"median", r.flip->median}, {"max", r.flip->max}};
     if (r.flip->hdr) {
@@ -254,8 +318,9 @@ std::string detailText(const PairResult& r, const DiffOptions& o) {
     s += fmt::format("  {}x{}, channels {}\n", c.width, c.height, fmt::join(c.channels, ","));
     s += fmt::format("  mean error {:.6g}, RMS {:.6g}, PSNR {}\n", c.mean, c.rms,
                      std::isfinite(c.psnr) ? fmt::format("{:.2f} dB", c.psnr) : "inf");
-    s += fmt::format("  max error {:.6g} at ({}, {}) channel {}: A {} vs B {}\n", c.max, c.max_x, c.max_y, c.max_channel,
-                     valuesText(c.max_a), valuesText(c.max_b));
+    s += fmt::format("  max error {:.6g} at ({}, {}){} channel {}: A {} vs B {}\n", c.max, c.max_x, c.max_y,
+                     c.max_part.empty() ? "" : fmt::format(" of part {}", c.max_part), c.max_channel, valuesText(c.max_a), valuesText(c.max_b));
+    if (!r.parts.empty()) s += fmt::format("  {} parts, compared as one image\n", r.parts.size());
     s += fmt::format("  {} pixels ({:.3g}%) over warn {}, {} pixels ({:.3g}%) over fail {}\n", c.nwarn, c.warnPercent(),
                      t.warn, c.nfail, c.failPercent(), t.fail);
     if (c.nonfinite_a || c.nonfinite_b) {
@@ -272,6 +337,7 @@ std::string detailText(const PairResult& r, const DiffOptions& o) {
     s += fmt::format("  FLIP ({}, {:.2f} ppd): mean {:.6f}, median {:.6f}, max {:.6f}\n", r.flip->hdr ? "HDR" : "LDR", o.ppd,
                      r.flip->mean, r.flip->median, r.flip->max);
   }
+  if (!r.note.empty()) s += fmt::format("  {}\n", r.note);
   for (const std::string& p : r.problems) s += fmt::format("  {}: {}\n", verdictName(r.verdict), p);
   return s;
 }

@@ -1,19 +1,30 @@
 #!/usr/bin/env bash
-# Builds and runs the benchmarks (tests/bench) and times a warm `dusk bake` of the default scene.
-# Prints numbers; targets are in the README. Env: RUNS (warm-bake repetitions, default 20).
+# Builds and runs the benchmarks and prints their numbers (targets in the README):
+#   scripts/bench.sh [all|bake|diff|store]     env: RUNS (warm-bake repetitions, default 20)
+#  bake:  noise kernels and cloud volumes (Google Benchmark), cold and warm bake of the default
+#         scene with peak memory;
+#  diff:  comparison kernels, and dusk diff on two 1920x1080 RGBA half EXRs;
+#  store: scene reading, recipe keys, cache lookups.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+what=${1:-all}
+case "$what" in all|bake|diff|store) ;; *) echo "usage: scripts/bench.sh [all|bake|diff|store]" >&2; exit 2 ;; esac
 scripts/deps.sh
 scripts/build.sh -DDUSK_BUILD_BENCH=ON >/dev/null
 build=${BUILD_DIR:-build}
-"$build/tests/bench/dusk_bench_store" --benchmark_min_time=0.2
-"$build/tests/bench/dusk_bench_diff" --benchmark_min_time=0.2
+dusk="$build/cli/dusk"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 
-cache=$(mktemp -d)
-trap 'rm -rf "$cache"' EXIT
-"$build/cli/dusk" --cache "$cache" bake -q
-runs=${RUNS:-20}
-python3 - "$build/cli/dusk" "$cache" "$runs" <<'PY'
+if [[ $what == all || $what == store ]]; then
+  "$build/tests/bench/dusk_bench_store" --benchmark_min_time=0.2
+fi
+
+if [[ $what == all || $what == bake ]]; then
+  "$build/tests/bench/dusk_bench_bake" --benchmark_min_time=0.2 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+  /usr/bin/time -f "cold dusk bake (default scene, empty cache): %e s wall, peak memory %M KiB (targets < 15 s, < 1 GiB)" \
+    "$dusk" --cache "$tmp/cache" bake -q
+  python3 - "$dusk" "$tmp/cache" "${RUNS:-20}" <<'PY'
 import subprocess, sys, time, statistics
 dusk, cache, runs = sys.argv[1], sys.argv[2], int(sys.argv[3])
 times = []
@@ -24,11 +35,13 @@ for _ in range(runs):
 print(f"warm dusk bake (default scene, everything cached): median {statistics.median(times):.1f} ms, "
       f"min {min(times):.1f} ms, max {max(times):.1f} ms over {runs} runs (target < 100 ms)")
 PY
+fi
 
-# dusk diff on two 1920x1080 RGBA half EXRs, reading included.
-oiiotool --pattern noise:type=gaussian:mean=0.5:stddev=0.2:seed=1 1920x1080 4 -d half -o "$cache/a.exr"
-oiiotool "$cache/a.exr" --addc 0.001 -d half -o "$cache/b.exr"
-python3 - "$build/cli/dusk" "$cache" <<'PY'
+if [[ $what == all || $what == diff ]]; then
+  "$build/tests/bench/dusk_bench_diff" --benchmark_min_time=0.2
+  oiiotool --pattern noise:type=gaussian:mean=0.5:stddev=0.2:seed=1 1920x1080 4 -d half -o "$tmp/a.exr"
+  oiiotool "$tmp/a.exr" --addc 0.001 -d half -o "$tmp/b.exr"
+  python3 - "$dusk" "$tmp" <<'PY'
 import subprocess, sys, time, statistics
 dusk, d = sys.argv[1], sys.argv[2]
 for label, extra, runs, target in (("", [], 10, " (target < 150 ms)"), (" --metric flip", ["--metric", "flip"], 3, ""),
@@ -40,3 +53,4 @@ for label, extra, runs, target in (("", [], 10, " (target < 150 ms)"), (" --metr
         times.append((time.perf_counter() - t) * 1000)
     print(f"dusk diff{label}, 1920x1080 RGBA half EXR pair: median {statistics.median(times):.0f} ms over {runs} runs{target}")
 PY
+fi

@@ -231,6 +231,13 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
     r.max_b.push_back(b.pixels[max_pixel * b.channels.size() + plan.in_b[c]]);
   }
 
+  r.peak = peak;
+  judge(r, t);
+  return r;
+}
+
+void judge(CompareResult& r, const CompareThresholds& t) {
+  r.problems.clear();
   const double npels = static_cast<double>(r.pixels);
   if (r.nonfinite_pixels > 0) {
     r.problems.push_back(fmt::format("{} pixels have NaN or Inf values that differ (A: {} non-finite pixels, B: {})",
@@ -243,7 +250,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   if (r.max > t.hardfail) r.problems.push_back(fmt::format("max error {:.6g} over the hardfail threshold {}", r.max, t.hardfail));
   if (!r.problems.empty()) {
     r.verdict = Verdict::kFail;
-    return r;
+    return;
   }
   if (static_cast<double>(r.nwarn) > t.warnpercent / 100.0 * npels) {
     r.problems.push_back(fmt::format("{} pixels ({:.3g}%) over the warn threshold {}, more than the {}% allowed", r.nwarn,
@@ -251,6 +258,52 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   }
   if (r.max > t.hardwarn) r.problems.push_back(fmt::format("max error {:.6g} over the hardwarn threshold {}", r.max, t.hardwarn));
   r.verdict = r.problems.empty() ? Verdict::kPass : Verdict::kWarn;
+}
+
+CompareResult combineParts(const std::vector<CompareResult>& parts, const std::vector<std::string>& names,
+                           const CompareThresholds& t) {
+  CompareResult r;
+  if (parts.empty()) return r;
+  double sum = 0, sum_sq = 0, values = 0, peak = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const CompareResult& p = parts[i];
+    if (!p.comparable) {
+      r = p;
+      r.comparable = false;
+      r.max_part = names[i];
+      for (std::string& problem : r.problems) problem = fmt::format("part {}: {}", names[i], problem);
+      r.verdict = Verdict::kFail;
+      return r;
+    }
+    const double n = static_cast<double>(p.pixels * p.channels.size());
+    sum += p.mean * n;
+    sum_sq += p.rms * p.rms * n;
+    values += n;
+    peak = std::max(peak, p.peak);
+    r.pixels += p.pixels;
+    r.nwarn += p.nwarn;
+    r.nfail += p.nfail;
+    r.nonfinite_a += p.nonfinite_a;
+    r.nonfinite_b += p.nonfinite_b;
+    r.nonfinite_pixels += p.nonfinite_pixels;
+    if (i == 0 || p.max > r.max) {
+      r.max = p.max;
+      r.max_x = p.max_x;
+      r.max_y = p.max_y;
+      r.max_channel = p.max_channel;
+      r.max_a = p.max_a;
+      r.max_b = p.max_b;
+      r.max_part = names[i];
+    }
+  }
+  r.width = parts[0].width;
+  r.height = parts[0].height;
+  r.channels = parts[0].channels;
+  r.mean = values > 0 ? sum / values : 0;
+  r.rms = values > 0 ? std::sqrt(sum_sq / values) : 0;
+  r.peak = peak;
+  r.psnr = r.rms > 0 ? 20.0 * std::log10(std::max(1.0, peak) / r.rms) : std::numeric_limits<double>::infinity();
+  judge(r, t);
   return r;
 }
 

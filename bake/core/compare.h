@@ -78,6 +78,8 @@ struct CompareResult {
   std::string max_channel;
   std::vector<float> max_a;  // the compared channels of both images at the max-error pixel
   std::vector<float> max_b;
+  std::string max_part;  // multi-part files: the part holding the max error
+  double peak = 0;       // the largest value of either image (for PSNR)
   size_t pixels = 0;
   size_t nwarn = 0;
   size_t nfail = 0;
@@ -90,6 +92,13 @@ struct CompareResult {
 };
 
 CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options = {});
+// Sets verdict and problems from the counts and the max error (the rules above).
+void judge(CompareResult& r, const CompareThresholds& thresholds);
+// The result of a multi-part file (volume slices, mip levels, material layers) as one image of
+// all its parts: counts and percentages over every part's pixels, means and RMS over every value,
+// the largest error and the part it is in. Per-channel figures are not combined.
+CompareResult combineParts(const std::vector<CompareResult>& parts, const std::vector<std::string>& names,
+                           const CompareThresholds& thresholds);
 
 // The absolute difference of the compared channels, times `scale` (scale <= 0: 1 / max error, so
 // the largest difference is 1). NaN/Inf differences are written as 1 (times scale when positive).

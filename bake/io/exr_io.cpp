@@ -185,50 +185,58 @@ void writeExr(const std::filesystem::path& path, const Image& image, const ExrOp
   file.commit();
 }
 
+namespace {
+
+// Reads one part (InputFile or InputPart) as float pixels, R, G, B, A first, with dusk:* attributes.
+template <typename Reader>
+Image readPart(Reader& in, const Imf::Header& header) {
+  const Imath::Box2i dw = header.dataWindow();
+  Image image;
+  image.width = dw.max.x - dw.min.x + 1;
+  image.height = dw.max.y - dw.min.y + 1;
+  bool all_half = true;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    image.channels.push_back(it.name());
+    all_half = all_half && it.channel().type == Imf::HALF;
+  }
+  // EXR stores channels sorted by name; present them as R, G, B, A first, the rest after.
+  auto rank = [](const std::string& c) {
+    static const std::array<const char*, 4> kOrder = {"R", "G", "B", "A"};
+    for (size_t i = 0; i < kOrder.size(); ++i) {
+      if (c == kOrder[i]) return static_cast<int>(i);
+    }
+    return 4;
+  };
+  std::stable_sort(image.channels.begin(), image.channels.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  image.pixel_type = all_half ? "half" : "float";
+  const size_t nch = image.channels.size();
+  image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
+  Imf::FrameBuffer frame;
+  for (size_t c = 0; c < nch; ++c) {
+    frame.insert(image.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + c, dw, sizeof(float) * nch,
+                                                     sizeof(float) * nch * image.width));
+  }
+  in.setFrameBuffer(frame);
+  in.readPixels(dw.min.y, dw.max.y);
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    std::string name = it.name();
+    if (name.rfind("dusk:", 0) != 0) continue;
+    name = name.substr(5);
+    const Imf::Attribute& a = it.attribute();
+    if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name] = i->value();
+    else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name] = f->value();
+    else image.attributes[name] = attributeText(a);
+  }
+  return image;
+}
+
+}  // namespace
+
 Image readExr(const std::filesystem::path& path) {
   requireExr(path);
   try {
     Imf::InputFile in(path.c_str());
-    const Imf::Header& header = in.header();
-    const Imath::Box2i dw = header.dataWindow();
-    Image image;
-    image.width = dw.max.x - dw.min.x + 1;
-    image.height = dw.max.y - dw.min.y + 1;
-    bool all_half = true;
-    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
-      image.channels.push_back(it.name());
-      all_half = all_half && it.channel().type == Imf::HALF;
-    }
-    // EXR stores channels sorted by name; present them as R, G, B, A first, the rest after.
-    auto rank = [](const std::string& c) {
-      static const std::array<const char*, 4> kOrder = {"R", "G", "B", "A"};
-      for (size_t i = 0; i < kOrder.size(); ++i) {
-        if (c == kOrder[i]) return static_cast<int>(i);
-      }
-      return 4;
-    };
-    std::stable_sort(image.channels.begin(), image.channels.end(),
-                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
-    image.pixel_type = all_half ? "half" : "float";
-    const size_t nch = image.channels.size();
-    image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
-    Imf::FrameBuffer frame;
-    for (size_t c = 0; c < nch; ++c) {
-      frame.insert(image.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + c, dw, sizeof(float) * nch,
-                                                       sizeof(float) * nch * image.width));
-    }
-    in.setFrameBuffer(frame);
-    in.readPixels(dw.min.y, dw.max.y);
-    for (auto it = header.begin(); it != header.end(); ++it) {
-      std::string name = it.name();
-      if (name.rfind("dusk:", 0) != 0) continue;
-      name = name.substr(5);
-      const Imf::Attribute& a = it.attribute();
-      if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name] = i->value();
-      else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name] = f->value();
-      else image.attributes[name] = attributeText(a);
-    }
-    return image;
+    return readPart(in, in.header());
   } catch (const std::exception& e) {
     throw runtimeError(fmt::format("cannot read {}: {}", path.string(), e.what()));
   }
@@ -242,31 +250,7 @@ std::vector<ExrPart> readExrParts(const std::filesystem::path& path) {
     for (int i = 0; i < in.parts(); ++i) {
       const Imf::Header& h = in.header(i);
       Imf::InputPart part(in, i);
-      const Imath::Box2i dw = h.dataWindow();
-      ExrPart out;
-      if (h.hasName()) out.name = h.name();
-      Image& image = out.image;
-      image.width = dw.max.x - dw.min.x + 1;
-      image.height = dw.max.y - dw.min.y + 1;
-      for (auto it = h.channels().begin(); it != h.channels().end(); ++it) image.channels.push_back(it.name());
-      const size_t nch = image.channels.size();
-      image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
-      Imf::FrameBuffer frame;
-      for (size_t c = 0; c < nch; ++c) {
-        frame.insert(image.channels[c], Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + c, dw, sizeof(float) * nch,
-                                                         sizeof(float) * nch * image.width));
-      }
-      part.setFrameBuffer(frame);
-      part.readPixels(dw.min.y, dw.max.y);
-      for (auto it = h.begin(); it != h.end(); ++it) {
-        std::string name = it.name();
-        if (name.rfind("dusk:", 0) != 0) continue;
-        const Imf::Attribute& a = it.attribute();
-        if (auto* iv = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name.substr(5)] = iv->value();
-        else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name.substr(5)] = f->value();
-        else image.attributes[name.substr(5)] = attributeText(a);
-      }
-      parts.push_back(std::move(out));
+      parts.push_back({h.hasName() ? h.name() : std::string(), readPart(part, h)});
     }
     return parts;
   } catch (const std::exception& e) {

@@ -38,6 +38,7 @@ struct ExrPart {
   Image image;
 };
 void writeExrPartsDirect(const std::filesystem::path& path, const std::vector<ExrPart>& parts, const ExrOptions& options = {});
+// Every part, read like readExr reads the first.
 std::vector<ExrPart> readExrParts(const std::filesystem::path& path);
 
 struct ExrPartInfo {

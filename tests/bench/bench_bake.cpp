@@ -8,9 +8,9 @@
 namespace dusk {
 namespace {
 
-// 4-octave fBm over a 256 x 64 x 4 block, a row at a time (how the generators sample).
-// Reported: ns_per_sample (per core, this benchmark is single-threaded).
-template <typename MakeOne>
+// 4-octave fBm over a 256 x 64 x 4 block (3D) or a 256 x 256 one (2D), a row at a time (how the
+// generators sample). Reported: per_sample, the time per sample on one core (single-threaded).
+template <int Dims, typename MakeOne>
 void fbmPerSample(benchmark::State& state, MakeOne make_one) {
   noise::FbmParams p;
   p.octaves = 4;
@@ -18,60 +18,43 @@ void fbmPerSample(benchmark::State& state, MakeOne make_one) {
   noise::Fbm<decltype(make_one(0, 1)), decltype(make)> fbm(p, make);
   std::vector<float> row(256);
   const float step = 16.0f / 256.0f;
+  const int rows = Dims == 3 ? 64 : 256, slices = Dims == 3 ? 4 : 1;
   float sum = 0;
   for (auto _ : state) {
-    for (int z = 0; z < 4; ++z) {
-      for (int y = 0; y < 64; ++y) {
-        fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step, (z + 0.5f) * step);
+    for (int z = 0; z < slices; ++z) {
+      for (int y = 0; y < rows; ++y) {
+        if constexpr (Dims == 3) {
+          fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step, (z + 0.5f) * step);
+        } else {
+          fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step);
+        }
         sum += row[y];
       }
     }
   }
   benchmark::DoNotOptimize(sum);
-  const double samples = static_cast<double>(state.iterations()) * 4 * 64 * 256;
+  const double samples = static_cast<double>(state.iterations()) * slices * rows * 256;
   state.SetItemsProcessed(static_cast<int64_t>(samples));
-  state.counters["ns_per_sample"] = benchmark::Counter(samples / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_sample"] = benchmark::Counter(samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ValueFbm4_3D(benchmark::State& state) {
-  fbmPerSample(state, [](uint64_t seed, int period) { return noise::ValueNoise3(seed, period, period, period); });
+  fbmPerSample<3>(state, [](uint64_t seed, int period) { return noise::ValueNoise3(seed, period, period, period); });
 }
 BENCHMARK(BM_ValueFbm4_3D);
 
 void BM_PerlinFbm4_3D(benchmark::State& state) {
-  fbmPerSample(state, [](uint64_t seed, int period) { return noise::PerlinNoise3(seed, period, period, period); });
+  fbmPerSample<3>(state, [](uint64_t seed, int period) { return noise::PerlinNoise3(seed, period, period, period); });
 }
 BENCHMARK(BM_PerlinFbm4_3D);
 
-// The same over a 256 x 256 2D block (heightmaps, material textures).
-template <typename MakeOne>
-void fbmPerSample2(benchmark::State& state, MakeOne make_one) {
-  noise::FbmParams p;
-  p.octaves = 4;
-  auto make = [&](int o, int scale) { return make_one(noise::hash(1, o), 16 * scale); };
-  noise::Fbm<decltype(make_one(0, 1)), decltype(make)> fbm(p, make);
-  std::vector<float> row(256);
-  const float step = 16.0f / 256.0f;
-  float sum = 0;
-  for (auto _ : state) {
-    for (int y = 0; y < 256; ++y) {
-      fbm.row(0.5f * step, step, 256, row.data(), (y + 0.5f) * step);
-      sum += row[y];
-    }
-  }
-  benchmark::DoNotOptimize(sum);
-  const double samples = static_cast<double>(state.iterations()) * 256 * 256;
-  state.SetItemsProcessed(static_cast<int64_t>(samples));
-  state.counters["ns_per_sample"] = benchmark::Counter(samples / 1e9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-}
-
 void BM_ValueFbm4_2D(benchmark::State& state) {
-  fbmPerSample2(state, [](uint64_t seed, int period) { return noise::ValueNoise2(seed, period, period); });
+  fbmPerSample<2>(state, [](uint64_t seed, int period) { return noise::ValueNoise2(seed, period, period); });
 }
 BENCHMARK(BM_ValueFbm4_2D);
 
 void BM_PerlinFbm4_2D(benchmark::State& state) {
-  fbmPerSample2(state, [](uint64_t seed, int period) { return noise::PerlinNoise2(seed, period, period); });
+  fbmPerSample<2>(state, [](uint64_t seed, int period) { return noise::PerlinNoise2(seed, period, period); });
 }
 BENCHMARK(BM_PerlinFbm4_2D);
 

@@ -1,2 +1,3 @@
 # Golden cases: bake (and later render) outputs compared with tests/golden/<case>/ref/.
 add_golden_test(NAME star_field CONFIG scene.yaml)
+add_golden_test(NAME bake_small CONFIG scene.yaml)
