@@ -83,3 +83,13 @@ bake:
     generator: water_normals
     size: 128
     frames: 32
+
+  # Your own terrain instead of the procedural island (not baked by default: it needs a file).
+  # PNG 8/16-bit, TIFF or EXR; 8/16-bit values are 0..1 before height_scale; relative paths
+  # start at this file's folder. Point normal_map and terrain_mesh at it with `heightmap: mine`.
+  #   mine:
+  #     generator: heightmap_file
+  #     file: terrain/height.png
+  #     channel: R            # default: the only channel, else Y, else R
+  #     height_scale: 150.0   # m per unit
+  #     texel_size: 2.0       # m
