@@ -2,4 +2,5 @@ add_executable(dusk main.cpp cmd_bake.cpp cmd_diff.cpp cmd_info.cpp cmd_schema.c
 target_link_libraries(dusk PRIVATE dusk_bake CLI11::CLI11 Threads::Threads dusk_warnings)
 if(DUSK_BUILD_RENDER)
   target_link_libraries(dusk PRIVATE dusk_render)
+  target_compile_definitions(dusk PRIVATE DUSK_HAVE_RENDER)
 endif()

@@ -9,6 +9,9 @@
 #include "bake/core/error.h"
 #include "bake/io/exr_io.h"
 #include "bake/io/gltf.h"
+#ifdef DUSK_HAVE_RENDER
+#include "render/gl/context.h"
+#endif
 #include "cli/commands.h"
 
 namespace dusk::cli {
@@ -16,8 +19,10 @@ namespace dusk::cli {
 namespace fs = std::filesystem;
 
 void addInfoCommand(CLI::App& app, InfoOptions& options) {
-  CLI::App* cmd = app.add_subcommand("info", "describe an .exr, .drc or .glb file (resolution, channels, attributes; counts, bounds)");
-  cmd->add_option("file", options.file, "the file to describe")->required();
+  CLI::App* cmd = app.add_subcommand("info", "describe an .exr, .drc or .glb file (resolution, channels, attributes; counts, bounds), or the OpenGL context (--gl)");
+  cmd->add_option("file", options.file, "the file to describe");
+  options.gl_option = cmd->add_option("--gl", options.gl, "print the OpenGL vendor, renderer and version of a headless context: osmesa (default) or egl")
+                          ->expected(0, 1);
 }
 
 namespace {
@@ -91,7 +96,29 @@ int meshInfo(const GlobalOptions& global, const fs::path& path) {
 
 }  // namespace
 
+int glInfo(const GlobalOptions& global, const InfoOptions& options) {
+#ifndef DUSK_HAVE_RENDER
+  (void)global;
+  (void)options;
+  throw runtimeError("this dusk was built without the renderer (DUSK_BUILD_RENDER=OFF)");
+#else
+  render::GlBackend backend = render::parseGlBackend(options.gl.empty() || options.gl[0].empty() ? "osmesa" : options.gl[0]);
+  render::GlInfo info = render::GlContext::create(backend)->info();
+  if (global.json) {
+    nlohmann::json out = {{"backend", info.backend}, {"platform", info.platform}, {"vendor", info.vendor},
+                          {"renderer", info.renderer}, {"version", info.version}, {"glsl_version", info.glsl_version}};
+    std::fputs((out.dump(2) + "\n").c_str(), stdout);
+  } else {
+    std::fputs(fmt::format("backend: {} ({})\nvendor: {}\nrenderer: {}\nversion: {}\nGLSL: {}\n", info.backend, info.platform,
+                           info.vendor, info.renderer, info.version, info.glsl_version).c_str(), stdout);
+  }
+  return 0;
+#endif
+}
+
 int runInfo(const GlobalOptions& global, const InfoOptions& options) {
+  if (options.gl_option && options.gl_option->count() > 0) return glInfo(global, options);
+  if (options.file.empty()) throw usageError("info: give a FILE to describe, or --gl");
   switch (sniff(options.file)) {
     case Kind::kExr:
       return exrInfo(global, options.file);

@@ -35,6 +35,8 @@ int runBake(const GlobalOptions& global, const BakeOptions& options);
 
 struct InfoOptions {
   std::filesystem::path file;
+  std::vector<std::string> gl;  // --gl [osmesa|egl]: describe the OpenGL context instead of a file
+  CLI::Option* gl_option = nullptr;
 };
 void addInfoCommand(CLI::App& app, InfoOptions& options);
 int runInfo(const GlobalOptions& global, const InfoOptions& options);

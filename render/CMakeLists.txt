@@ -1,4 +1,13 @@
-# dusk_render: the headless GL renderer. It fills in with the render-core issue; for now it only
-# carries the GL context libraries so that everything linking it is ready for them.
-add_library(dusk_render INTERFACE)
-target_link_libraries(dusk_render INTERFACE dusk_bake PkgConfig::osmesa PkgConfig::egl)
+# dusk_render: the headless GL renderer. OSMesa and EGL are loaded with dlopen when a context is
+# made (render/gl/context.h), so nothing here adds to the start-up time of other commands.
+add_library(dusk_render STATIC gl/context.cpp gl/framebuffer.cpp gl/shader.cpp)
+file(GLOB_RECURSE dusk_shaders CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(dusk_shader_pairs)
+foreach(s IN LISTS dusk_shaders)
+  list(APPEND dusk_shader_pairs "${s}=${PROJECT_SOURCE_DIR}/shaders/${s}")
+endforeach()
+dusk_embed_files(TARGET dusk_render NAME embeddedShader FILES ${dusk_shader_pairs})
+target_include_directories(dusk_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dusk_render PRIVATE ${osmesa_INCLUDE_DIRS} ${egl_INCLUDE_DIRS})
+target_link_libraries(dusk_render PUBLIC dusk_bake PRIVATE ${CMAKE_DL_LIBS} dusk_warnings)

@@ -584,4 +584,16 @@ YAML
   ! grep -qFf h3.txt h1.txt || fail "another seed gave the same bytes"
 }
 
+case_gl_info() {
+  run 0 info --gl
+  contains out.txt "backend: osmesa"
+  contains out.txt "4.5 (Core Profile)"
+  run 0 info --gl egl --json
+  json out.txt "assert d['backend']=='egl' and '4.5' in d['version'] and d['platform'] in ('surfaceless','device'), d"
+  run 2 info --gl vulkan
+  contains err.txt "--gl vulkan: expected osmesa or egl"
+  run 2 info
+  contains err.txt "give a FILE to describe, or --gl"
+}
+
 "case_$CASE"

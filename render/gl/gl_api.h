@@ -1,0 +1,57 @@
+// The OpenGL 4.5 core functions dusk uses, loaded from the current context's GetProcAddress
+// (OSMesa or EGL). There is no global GL state in dusk: a GlContext owns its table.
+#pragma once
+
+#include <GL/glcorearb.h>
+
+namespace dusk::render {
+
+#define DUSK_GL_FUNCTIONS(X)                                                                        \
+  X(PFNGLGETSTRINGPROC, GetString)                                                                  \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)                                                              \
+  X(PFNGLGETERRORPROC, GetError)                                                                    \
+  X(PFNGLFINISHPROC, Finish)                                                                        \
+  X(PFNGLVIEWPORTPROC, Viewport)                                                                    \
+  X(PFNGLENABLEPROC, Enable)                                                                        \
+  X(PFNGLDISABLEPROC, Disable)                                                                      \
+  X(PFNGLCLEARCOLORPROC, ClearColor)                                                                \
+  X(PFNGLCLEARPROC, Clear)                                                                          \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                                                                \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                              \
+  X(PFNGLCREATEFRAMEBUFFERSPROC, CreateFramebuffers)                                                \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                                                \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                                      \
+  X(PFNGLNAMEDFRAMEBUFFERTEXTUREPROC, NamedFramebufferTexture)                                      \
+  X(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC, NamedFramebufferDrawBuffers)                              \
+  X(PFNGLCHECKNAMEDFRAMEBUFFERSTATUSPROC, CheckNamedFramebufferStatus)                              \
+  X(PFNGLCREATETEXTURESPROC, CreateTextures)                                                        \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                                        \
+  X(PFNGLTEXTURESTORAGE2DPROC, TextureStorage2D)                                                    \
+  X(PFNGLGETTEXTUREIMAGEPROC, GetTextureImage)                                                      \
+  X(PFNGLCREATESHADERPROC, CreateShader)                                                            \
+  X(PFNGLDELETESHADERPROC, DeleteShader)                                                            \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                            \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)                                                          \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv)                                                              \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)                                                    \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                                                          \
+  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                                          \
+  X(PFNGLATTACHSHADERPROC, AttachShader)                                                            \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram)                                                              \
+  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                                                            \
+  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                                                  \
+  X(PFNGLUSEPROGRAMPROC, UseProgram)                                                                \
+  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                                                \
+  X(PFNGLPROGRAMUNIFORM4FPROC, ProgramUniform4f)                                                    \
+  X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                                                \
+  X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                                \
+  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                                      \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)
+
+struct GlApi {
+#define DUSK_GL_MEMBER(type, name) type name = nullptr;
+  DUSK_GL_FUNCTIONS(DUSK_GL_MEMBER)
+#undef DUSK_GL_MEMBER
+};
+
+}  // namespace dusk::render

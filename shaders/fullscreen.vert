@@ -1,0 +1,8 @@
+#version 450 core
+// A triangle covering the viewport, from gl_VertexID alone (draw 3 vertices, no buffers).
+out vec2 uv;
+void main() {
+  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+  uv = p;
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
