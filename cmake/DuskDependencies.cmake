@@ -2,17 +2,20 @@
 find_package(PkgConfig REQUIRED)
 
 find_package(OpenImageIO CONFIG REQUIRED)
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include directories although
-# dusk needs no OpenCV headers; drop include directories that do not exist instead of installing
-# libopencv-dev.
-get_target_property(_dusk_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_dusk_oiio_kept)
-foreach(_dir IN LISTS _dusk_oiio_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _dusk_oiio_kept "${_dir}")
-  endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_dusk_oiio_kept}")
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include directories (dusk
+# needs no OpenCV headers), and its OpenColorIO config, installed straight into /usr/share/cmake,
+# computes "/include": drop include directories that do not exist instead of installing more.
+function(dusk_drop_missing_includes target)
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  set(kept)
+  foreach(dir IN LISTS dirs)
+    if(EXISTS "${dir}")
+      list(APPEND kept "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${kept}")
+endfunction()
+dusk_drop_missing_includes(OpenImageIO::OpenImageIO)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 # Debian 12 installs OpenColorIOConfig.cmake straight into /usr/share/cmake, where find_package
@@ -21,6 +24,7 @@ if(NOT OpenColorIO_DIR AND EXISTS /usr/share/cmake/OpenColorIOConfig.cmake)
   set(OpenColorIO_DIR /usr/share/cmake)
 endif()
 find_package(OpenColorIO CONFIG REQUIRED)
+dusk_drop_missing_includes(OpenColorIO::OpenColorIO)
 find_package(glm CONFIG REQUIRED)
 find_package(draco CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
