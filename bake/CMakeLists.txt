@@ -7,6 +7,7 @@ add_library(dusk_core STATIC
   core/config.cpp
   core/error.cpp
   core/flip.cpp
+  core/frames.cpp
   core/hash.cpp
   core/log.cpp
   core/mesh.cpp

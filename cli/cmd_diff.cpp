@@ -15,6 +15,7 @@
 #include "bake/core/compare.h"
 #include "bake/core/error.h"
 #include "bake/core/flip.h"
+#include "bake/core/frames.h"
 #include "bake/core/parallel.h"
 #include "bake/io/exr_io.h"
 #include "bake/io/image_io.h"
@@ -39,28 +40,8 @@ A and B: two image files (EXR, PNG, TIFF, JPEG, ...), two frame patterns with ##
 (renders/a.####.exr ref/a.####.exr, frames from --frames A-B or found on disk), or two directories
 (image files matched by relative path; a file present on one side only is a failure).)";
 
-struct FrameSpec {
-  std::string prefix, suffix;
-  int width = 0;  // zero padding
-};
-
-std::optional<FrameSpec> framePattern(const std::string& s) {
-  static const std::regex kHashes("(#+)");
-  static const std::regex kPrintf("%(0?)([0-9]*)d");
-  std::smatch m;
-  if (std::regex_search(s, m, kHashes)) {
-    return FrameSpec{m.prefix().str(), m.suffix().str(), static_cast<int>(m[1].length())};
-  }
-  if (std::regex_search(s, m, kPrintf)) {
-    return FrameSpec{m.prefix().str(), m.suffix().str(), m[2].length() ? std::stoi(m[2].str()) : 0};
-  }
-  return std::nullopt;
-}
-
-std::string frameName(const FrameSpec& f, long frame) { return fmt::format("{}{:0{}d}{}", f.prefix, frame, f.width, f.suffix); }
-
 // Frame numbers of files on disk matching the pattern.
-std::set<long> framesOnDisk(const FrameSpec& f) {
+std::set<long> framesOnDisk(const FramePattern& f) {
   std::set<long> out;
   fs::path pattern_path(f.prefix + "0" + f.suffix);
   fs::path dir = pattern_path.parent_path().empty() ? fs::path(".") : pattern_path.parent_path();
@@ -369,7 +350,7 @@ void addDiffCommand(CLI::App& app, DiffOptions& o) {
   cmd->add_option("--alpha", o.alpha, "compare: alpha is a channel like the others; ignore: skip A; premultiply: compare color times alpha")
       ->check(CLI::IsMember({"compare", "ignore", "premultiply"}))->capture_default_str();
   cmd->add_option("--scale", o.scale, "multiply both images by this before comparing (float images with large values)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--frames", o.frames, "frame range A-B (or one frame N) for #### / %04d patterns; default: the frames found on disk");
+  cmd->add_option("--frames", o.frames, "frame range A-B, A-BxS (every S-th) or N for #### / %04d patterns; default: the frames found on disk");
   cmd->add_option("--out", o.out, "write a difference image (.exr or .png; a directory for sequences and directories)");
   cmd->add_option("--out-scale", o.out_scale, "scale of the absolute difference image (default: 1 / max error)")->check(CLI::PositiveNumber);
   cmd->add_option("--metric", o.metrics, "extra metric: flip (NVIDIA's FLIP, LDR or HDR)")->check(CLI::IsMember({"flip"}));
@@ -393,7 +374,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
 
   std::error_code ec;
   const bool dirs = fs::is_directory(o.a, ec) && fs::is_directory(o.b, ec);
-  auto pa = framePattern(o.a), pb = framePattern(o.b);
+  auto pa = parseFramePattern(o.a), pb = parseFramePattern(o.b);
   std::string mode = dirs ? "directory" : (pa || pb) ? "sequence" : "pair";
   if (!o.frames.empty() && mode != "sequence") throw usageError("--frames needs frame patterns (#### or %04d) in A and B");
 
@@ -405,19 +386,14 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
     if (!pa || !pb) throw usageError(fmt::format("{} has no frame pattern (#### or %04d) but {} has", pa ? o.b : o.a, pa ? o.a : o.b));
     std::set<long> frames;
     if (!o.frames.empty()) {
-      static const std::regex kRange("([0-9]+)(?:-([0-9]+))?");
-      std::smatch m;
-      if (!std::regex_match(o.frames, m, kRange)) throw usageError(fmt::format("--frames {}: expected A-B or N, e.g. 1-48", o.frames));
-      long first = std::stol(m[1].str()), last = m[2].matched ? std::stol(m[2].str()) : first;
-      if (last < first) throw usageError(fmt::format("--frames {}: the range is empty", o.frames));
-      for (long f = first; f <= last; ++f) frames.insert(f);
+      for (long f : parseFrameRange(o.frames, "--frames")) frames.insert(f);
     } else {
       frames = framesOnDisk(*pa);
       std::set<long> fb = framesOnDisk(*pb);
       frames.insert(fb.begin(), fb.end());
       if (frames.empty()) throw runtimeError(fmt::format("no frames found for {} or {}", o.a, o.b));
     }
-    for (long f : frames) work.emplace_back(fs::path(frameName(*pa, f)).filename().string(), frameName(*pa, f), frameName(*pb, f));
+    for (long f : frames) work.emplace_back(fs::path(pa->name(f)).filename().string(), pa->name(f), pb->name(f));
   } else {
     std::set<std::string> names = imagesUnder(o.a), nb = imagesUnder(o.b);
     names.insert(nb.begin(), nb.end());

@@ -1,0 +1,26 @@
+// Frame numbers in file names and frame ranges on the command line.
+//
+// A pattern holds one run of N '#' (N-digit zero-padded frame) or a printf-style %d / %0Nd, e.g.
+// "renders/island.####.exr" or "renders/island.%04d.exr". A range is "A-B" or "A-B xS" written
+// "A-BxS" (every S-th frame from A to B inclusive) or a single frame "N".
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dusk {
+
+struct FramePattern {
+  std::string prefix, suffix;
+  int width = 0;  // zero padding; 0: none
+  std::string name(long frame) const;
+};
+
+// The pattern in `text`, or nullopt when it has no '#' run and no %d.
+std::optional<FramePattern> parseFramePattern(const std::string& text);
+
+// The frames of "A-B[xS]" or "N"; a usage Error naming `option` and what is allowed otherwise.
+std::vector<long> parseFrameRange(const std::string& text, const std::string& option);
+
+}  // namespace dusk

@@ -1,0 +1,103 @@
+// Timeline, camera path and wind model.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bake/core/error.h"
+#include "render/scene/animation.h"
+
+namespace dusk::render {
+namespace {
+
+TEST(Timeline, DayModeSpansStartToEnd) {
+  Timeline t = Timeline::day(5.0, 21.0, 49);
+  EXPECT_EQ(t.frames(), 49);
+  EXPECT_DOUBLE_EQ(t.at(0).hours, 5.0);
+  EXPECT_DOUBLE_EQ(t.at(24).hours, 13.0);
+  EXPECT_DOUBLE_EQ(t.at(48).hours, 21.0);
+  EXPECT_FALSE(t.at(3).utc_seconds);
+  EXPECT_DOUBLE_EQ(Timeline::day(7.5, 9.0, 1).at(0).hours, 7.5);
+}
+
+TEST(Timeline, UtcModeStepsInstants) {
+  Timeline t = Timeline::utc("2026-06-21T03:30:00Z", "2026-06-21T04:30:00Z", 600, "timeline");
+  EXPECT_EQ(t.frames(), 7);
+  EXPECT_EQ(formatUtc(*t.at(6).utc_seconds), "2026-06-21T04:30:00Z");
+  EXPECT_DOUBLE_EQ(t.at(1).hours, 3.0 + 40.0 / 60.0);
+  EXPECT_EQ(*parseUtc("1970-01-02T00:00:00Z"), 86400);
+  EXPECT_FALSE(parseUtc("2026-02-30T00:00:00Z"));
+  EXPECT_FALSE(parseUtc("2026-06-21 03:30"));
+  EXPECT_THROW(Timeline::utc("2026-06-21T05:00:00Z", "2026-06-21T04:00:00Z", 60, "timeline"), Error);
+  EXPECT_THROW(Timeline::utc("2026-06-21T03:00:00Z", "2026-06-21T04:00:00Z", 0, "timeline"), Error);
+}
+
+TEST(CameraPath, InterpolatesThroughKeyframes) {
+  std::vector<CameraKey> keys = {{0, {0, 10, 0}, lookAt({0, 10, 0}, {0, 0, -100}), 50},
+                                 {1, {10, 12, 0}, lookAt({10, 12, 0}, {0, 0, -100}), 40},
+                                 {3, {20, 10, 5}, lookAt({20, 10, 5}, {100, 0, 0}), 30}};
+  CameraPath path(keys);
+  for (const CameraKey& k : keys) {
+    CameraPose p = path.at(k.time);
+    EXPECT_NEAR(glm::distance(p.position, k.position), 0.0, 1e-12);
+    EXPECT_NEAR(std::fabs(glm::dot(p.orientation, k.orientation)), 1.0, 1e-12);
+    EXPECT_DOUBLE_EQ(p.fov_deg, k.fov_deg);
+  }
+  EXPECT_DOUBLE_EQ(path.at(0.5).fov_deg, 45.0);
+  // Catmull-Rom is C1 in its parameter: at a keyframe the direction of motion does not jump (the
+  // speed scales with the neighbouring segments' durations, 1 s and 2 s here).
+  const double h = 1e-6;
+  glm::dvec3 before = (path.at(1.0).position - path.at(1.0 - h).position) / h;
+  glm::dvec3 after = (path.at(1.0 + h).position - path.at(1.0).position) / h;
+  EXPECT_NEAR(glm::dot(glm::normalize(before), glm::normalize(after)), 1.0, 1e-4);
+  EXPECT_NEAR(glm::length(before) / glm::length(after), 2.0, 1e-3);
+  EXPECT_EQ(path.at(-5).position, keys[0].position);  // holds before and after
+  EXPECT_EQ(path.at(9).position, keys[2].position);
+  glm::dquat q = path.at(2.0).orientation;
+  EXPECT_NEAR(glm::length(q), 1.0, 1e-12);
+  // lookAt: the camera's -Z points at the target.
+  glm::dvec3 forward = lookAt({0, 0, 0}, {3, 0, 4}) * glm::dvec3(0, 0, -1);
+  EXPECT_NEAR(forward.x, 0.6, 1e-12);
+  EXPECT_NEAR(forward.z, 0.8, 1e-12);
+}
+
+TEST(CameraPath, InvalidPaths) {
+  EXPECT_THROW(CameraPath({{0, {0, 0, 0}, {1, 0, 0, 0}, 50}}), std::invalid_argument);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(CameraPath({{0, {0, 0, 0}, {1, 0, 0, 0}, 50}, {1, {nan, 0, 0}, {1, 0, 0, 0}, 50}}), std::invalid_argument);
+  EXPECT_THROW(CameraPath({{1, {0, 0, 0}, {1, 0, 0, 0}, 50}, {1, {1, 0, 0}, {1, 0, 0, 0}, 50}}), std::invalid_argument);
+  EXPECT_THROW(CameraPath({{0, {0, 0, 0}, {0, 0, 0, 0}, 50}, {1, {1, 0, 0}, {1, 0, 0, 0}, 50}}), std::invalid_argument);
+  EXPECT_THROW(CameraPath({{0, {0, 0, 0}, {1, 0, 0, 0}, 200}, {1, {1, 0, 0}, {1, 0, 0, 0}, 50}}), std::invalid_argument);
+}
+
+TEST(Wind, BrownianDirectionIsDeterministicAndContinuous) {
+  WindParams p;
+  p.seed = 4;
+  WindState a = windAt(p, 125.0), b = windAt(p, 125.0);
+  EXPECT_EQ(a.angle_deg, b.angle_deg);
+  EXPECT_EQ(a.offset, b.offset);
+  EXPECT_DOUBLE_EQ(windAt(p, 0.0).angle_deg, p.start_angle);
+  // Linear between changes: the midpoint of a period is the mean of its ends.
+  const double s = windAt(p, 120.0).angle_deg, e = windAt(p, 180.0).angle_deg;
+  EXPECT_NEAR(windAt(p, 150.0).angle_deg, 0.5 * (s + e), 1e-9);
+  // Changes are normally distributed with the given spread.
+  double sum = 0, sum_sq = 0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    const double d = windAt(p, (k + 1) * p.period).angle_deg - windAt(p, k * p.period).angle_deg;
+    sum += d;
+    sum_sq += d * d;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 3.0);
+  EXPECT_NEAR(std::sqrt(sum_sq / n), p.spread, 2.5);
+  WindParams other = p;
+  other.seed = 5;
+  EXPECT_NE(windAt(other, 300.0).angle_deg, windAt(p, 300.0).angle_deg);
+  // The offset moves at the wind speed.
+  EXPECT_NEAR(glm::length(windAt(p, 1.0).offset), p.speed, 1e-9);
+  EXPECT_NEAR(glm::length(windAt(p, 0.5).direction), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace dusk::render
