@@ -33,6 +33,8 @@ void addBakeCommand(CLI::App& app, BakeOptions& options) {
 
 namespace {
 
+}  // namespace
+
 // Bakes the assets (in bake order: inputs first) on up to `jobs` threads, a level of the
 // dependency graph at a time; the first error (in that order) is rethrown once all workers are
 // done, so no file is left half-written and nothing is baked from a failed input.
@@ -89,6 +91,8 @@ std::vector<StoreEntry> bakeAll(const bake::AssetStore& store, const bake::BakeS
   }
   return entries;
 }
+
+namespace {
 
 std::string displayPath(const StoreEntry& e) {
   if (e.files.size() == 1) return e.files[0].path.string();

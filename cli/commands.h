@@ -5,6 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "bake/core/compare.h"
+#include "bake/core/progress.h"
+#include "bake/store/scene.h"
+#include "bake/store/store.h"
 
 #include <filesystem>
 #include <optional>
@@ -32,6 +35,21 @@ struct BakeOptions {
 };
 void addBakeCommand(CLI::App& app, BakeOptions& options);
 int runBake(const GlobalOptions& global, const BakeOptions& options);
+
+// Bakes scene.assets[order...] into store (see cmd_bake.cpp); entries in the same order.
+std::vector<bake::StoreEntry> bakeAll(const bake::AssetStore& store, const bake::BakeScene& scene, const std::vector<size_t>& order,
+                                      bool force, int jobs, Progress& progress);
+
+struct RenderOptions {
+  std::optional<std::filesystem::path> scene;
+  std::string frames;      // A-B[xS]: a subset of the sequence
+  std::string resolution;  // WxH: overrides the scene's
+  std::string gl = "osmesa";
+  std::optional<std::filesystem::path> shader_dir;
+  bool resume = false;
+};
+void addRenderCommand(CLI::App& app, RenderOptions& options);
+int runRender(const GlobalOptions& global, const RenderOptions& options);
 
 struct InfoOptions {
   std::filesystem::path file;

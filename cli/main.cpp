@@ -70,6 +70,10 @@ int run(int argc, char** argv) {
   addBakeCommand(app, bake);
   InfoOptions info;
   addInfoCommand(app, info);
+#ifdef DUSK_HAVE_RENDER
+  RenderOptions render;
+  addRenderCommand(app, render);
+#endif
   DiffOptions diff;
   addDiffCommand(app, diff);
   SchemaOptions schema;
@@ -97,6 +101,9 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("bake")) return runBake(global, bake);
   if (app.got_subcommand("info")) return runInfo(global, info);
   if (app.got_subcommand("diff")) return runDiff(global, diff);
+#ifdef DUSK_HAVE_RENDER
+  if (app.got_subcommand("render")) return runRender(global, render);
+#endif
   if (app.got_subcommand("schema")) return runSchema(global, schema);
   return static_cast<int>(ExitCode::kUsage);
 }

@@ -93,3 +93,20 @@ bake:
   #     channel: R            # default: the only channel, else Y, else R
   #     height_scale: 150.0   # m per unit
   #     texel_size: 2.0       # m
+
+# The time-lapse `dusk render` makes of the island: dawn to night in 48 frames.
+render:
+  resolution: [960, 540]        # pixels
+  frames: 48
+  time: {start: 5.0, end: 21.5} # local solar hours of the first and last frame
+  output: renders/island.####.exr   # scene-linear EXR, half, RGBA + Z
+  preview: renders/island.####.png  # sRGB previews through OpenColorIO
+  view: ACES 1.0 - SDR Video    # or Un-tone-mapped
+  exposure: 0.0                 # stops, previews only
+  sun: {latitude: 35.0, declination: 12.0, intensity: 3.0, ambient: 0.35}
+  terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 4, material_scale: 24.0}
+  sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0}
+  camera:                       # keyframes by frame number; Catmull-Rom between them
+    - {frame: 0, position: [-1500.0, 140.0, 1200.0], look_at: [0.0, 20.0, 0.0], fov: 50.0}
+    - {frame: 24, position: [-200.0, 220.0, 1600.0], look_at: [0.0, 30.0, 0.0], fov: 48.0}
+    - {frame: 47, position: [1300.0, 160.0, 1300.0], look_at: [0.0, 20.0, 0.0], fov: 46.0}

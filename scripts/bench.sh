@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds and runs the benchmarks and prints their numbers (targets in the README):
-#   scripts/bench.sh [all|bake|diff|store]     env: RUNS (warm-bake repetitions, default 20)
+#   scripts/bench.sh [all|bake|diff|store|render]     env: RUNS (warm-bake repetitions, default 20)
 #  bake:  noise kernels and cloud volumes (Google Benchmark), cold and warm bake of the default
 #         scene with peak memory;
 #  diff:  comparison kernels, and dusk diff on two 1920x1080 RGBA half EXRs;
-#  store: scene reading, recipe keys, cache lookups.
+#  store: scene reading, recipe keys, cache lookups;
+#  render: the default island at 1280x720 on llvmpipe (frame time, overlap of the writer thread).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
-case "$what" in all|bake|diff|store) ;; *) echo "usage: scripts/bench.sh [all|bake|diff|store]" >&2; exit 2 ;; esac
+case "$what" in all|bake|diff|store|render) ;; *) echo "usage: scripts/bench.sh [all|bake|diff|store|render]" >&2; exit 2 ;; esac
 scripts/deps.sh
 scripts/build.sh -DDUSK_BUILD_BENCH=ON >/dev/null
 build=${BUILD_DIR:-build}
@@ -52,5 +53,18 @@ for label, extra, runs, target in (("", [], 10, " (target < 150 ms)"), (" --metr
         subprocess.run([dusk, "diff", f"{d}/a.exr", f"{d}/b.exr", "-q", "--flip-fail", "1", "--fail", "1", "--hardfail", "1"] + extra, check=True)
         times.append((time.perf_counter() - t) * 1000)
     print(f"dusk diff{label}, 1920x1080 RGBA half EXR pair: median {statistics.median(times):.0f} ms over {runs} runs{target}")
+PY
+fi
+
+if [[ $what == all || $what == render ]]; then
+  "$dusk" --cache "$tmp/cache" bake -q
+  (cd "$tmp" && /usr/bin/time -f "%e s wall, peak memory %M KiB" "$OLDPWD/$dusk" --cache "$tmp/cache" render --frames 0-47x4 --resolution 1280x720 --json --progress never) > "$tmp/render.json" 2> "$tmp/render.time"
+  python3 - "$tmp/render.json" "$tmp/render.time" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+wall = open(sys.argv[2]).read().strip().splitlines()[-1]
+n, r, s = d["frames"], d["render_seconds"], d["seconds"]
+print(f"dusk render, default island at 1280x720, {n} frames on {d['gl']}: {1000 * r / n:.0f} ms per frame (target < 1 s), "
+      f"{s:.2f} s in all including bake check and set-up; {wall}")
 PY
 fi

@@ -14,7 +14,14 @@ for c in "${cases[@]}"; do
   dir=tests/golden/$c
   [[ -f "$dir/scene.yaml" ]] || { echo "update-goldens: no case $c ($dir/scene.yaml)" >&2; exit 2; }
   tmp=$(mktemp -d)
-  "$dusk" --cache "$tmp/cache" bake "$dir/scene.yaml" --export "$tmp/out" -q --progress never
+  if grep -q '^render:' "$dir/scene.yaml"; then
+    scene=$(realpath "$dir/scene.yaml")
+    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$scene" -q --progress never)
+    mkdir -p "$tmp/out"
+    find "$tmp" -path "$tmp/cache" -prune -o -path "$tmp/out" -prune -o -type f -name '*.exr' -exec mv {} "$tmp/out/" \;
+  else
+    "$dusk" --cache "$tmp/cache" bake "$dir/scene.yaml" --export "$tmp/out" -q --progress never
+  fi
   rm -rf "$dir/ref"
   mkdir -p "$dir/ref"
   find "$tmp/out" -maxdepth 1 -type f \( -name '*.exr' -o -name '*.png' \) -exec cp {} "$dir/ref/" \;

@@ -82,7 +82,7 @@ ConfigDocument parseDocument(std::string_view text, const std::string& name, con
     throw configError(locationOf(name, docs[0].Mark()), "",
                       fmt::format("expected a mapping of scene settings at the top level, got {}", describe(docs[0])));
   }
-  return ConfigDocument{name, dir, docs[0]};
+  return ConfigDocument{name, dir, docs[0], std::string(text)};
 }
 
 size_t editDistance(std::string_view a, std::string_view b) {
@@ -278,6 +278,19 @@ ConfigMap ConfigMap::map(std::string_view key) const {
   const YAML::Node& node = required(key, "a mapping");
   if (!node.IsMap()) throw error(key, fmt::format("expected a mapping, got {}", describe(node)));
   return make(state_->doc, node, keyPath(key), location(key));
+}
+
+std::vector<ConfigMap> ConfigMap::maps(std::string_view key) const {
+  const YAML::Node& node = required(key, "a sequence of mappings");
+  if (!node.IsSequence()) throw error(key, fmt::format("expected a sequence of mappings, got {}", describe(node)));
+  std::vector<ConfigMap> out;
+  for (size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node& item = node[i];
+    const std::string path = fmt::format("{}[{}]", keyPath(key), i);
+    if (!item.IsMap()) throw configError(locationOf(state_->doc->name, item.Mark()), path, fmt::format("expected a mapping, got {}", describe(item)));
+    out.push_back(make(state_->doc, item, path, locationOf(state_->doc->name, item.Mark())));
+  }
+  return out;
 }
 
 std::optional<ConfigMap> ConfigMap::optionalMap(std::string_view key) const {

@@ -29,6 +29,7 @@ struct ConfigDocument {
   std::string name;                 // file name as given, used in messages
   std::filesystem::path directory;  // relative paths in the config resolve against this
   YAML::Node root;                  // always a mapping
+  std::string text;                 // the file's bytes (for the config hash of render outputs)
 };
 
 // Reads and parses a config file. Unreadable, empty, invalid UTF-8, invalid YAML, several
@@ -58,6 +59,8 @@ class ConfigMap {
 
   ConfigMap map(std::string_view key) const;  // required mapping
   std::optional<ConfigMap> optionalMap(std::string_view key) const;
+  // A required sequence of mappings; their key paths are "key[i]".
+  std::vector<ConfigMap> maps(std::string_view key) const;
 
   int64_t integer(std::string_view key, int64_t lo, int64_t hi, std::optional<int64_t> fallback = {}) const;
   double number(std::string_view key, double lo, double hi, std::optional<double> fallback = {}) const;

@@ -3,6 +3,7 @@
 // Values are whatever the file holds (scene-linear for EXR; 8/16-bit files are normalized to 0..1).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -21,6 +22,9 @@ struct Image {
   std::vector<float> pixels;          // width * height * channels.size()
   std::string pixel_type = "float";   // of the source or target file: uint8, uint16, half, float, uint
   std::map<std::string, ImageAttribute> attributes;  // names without the "dusk:" prefix
+  // 4x4 matrices written under their own (standard EXR) names, e.g. worldToCamera, worldToNDC;
+  // row-major as Imath stores them (row vectors: p' = p * M).
+  std::map<std::string, std::array<float, 16>> matrices;
 
   size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
   size_t channelCount() const { return channels.size(); }

@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfInputPart.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
 #include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOutputPart.h>
@@ -130,6 +131,10 @@ void describe(const std::filesystem::path& path, const Image& image, const ExrOp
   for (size_t c = 0; c < nch; ++c) {
     header.channels().insert(image.channels[c], Imf::Channel(type));
     frame.insert(image.channels[c], Imf::Slice(type, const_cast<char*>(base + c * value_size), xstride, ystride));
+  }
+  for (const auto& [name, m] : image.matrices) {
+    header.insert(name, Imf::M44fAttribute(Imath::M44f(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11], m[12],
+                                                       m[13], m[14], m[15])));
   }
   for (const auto& [name, value] : image.attributes) {
     std::string full = "dusk:" + name;

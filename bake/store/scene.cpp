@@ -92,6 +92,8 @@ BakeScene readBakeScene(const ConfigDocument& doc) {
   BakeScene scene;
   scene.name = doc.name;
   scene.seed = root.integer("seed", 0, 4294967295LL, 1);
+  // The render section belongs to `dusk render` (render/scene/render_scene.h), which checks it.
+  root.has("render");
   // Top-level keys starting with "x-" are free for the user, e.g. to hold YAML anchors.
   for (const std::string& key : root.keys()) {
     if (key.rfind("x-", 0) == 0) root.has(key);

@@ -46,7 +46,28 @@ namespace dusk::render {
   X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                                                \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                                \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                                      \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                                \
+  X(PFNGLDRAWELEMENTSPROC, DrawElements)                                                            \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                                  \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                                                  \
+  X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                                                          \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                                          \
+  X(PFNGLNAMEDBUFFERDATAPROC, NamedBufferData)                                                      \
+  X(PFNGLVERTEXARRAYVERTEXBUFFERPROC, VertexArrayVertexBuffer)                                      \
+  X(PFNGLVERTEXARRAYELEMENTBUFFERPROC, VertexArrayElementBuffer)                                    \
+  X(PFNGLVERTEXARRAYATTRIBFORMATPROC, VertexArrayAttribFormat)                                      \
+  X(PFNGLVERTEXARRAYATTRIBBINDINGPROC, VertexArrayAttribBinding)                                    \
+  X(PFNGLENABLEVERTEXARRAYATTRIBPROC, EnableVertexArrayAttrib)                                      \
+  X(PFNGLTEXTURESTORAGE3DPROC, TextureStorage3D)                                                    \
+  X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                                                  \
+  X(PFNGLTEXTURESUBIMAGE3DPROC, TextureSubImage3D)                                                  \
+  X(PFNGLTEXTUREPARAMETERIPROC, TextureParameteri)                                                  \
+  X(PFNGLGENERATETEXTUREMIPMAPPROC, GenerateTextureMipmap)                                          \
+  X(PFNGLBINDTEXTUREUNITPROC, BindTextureUnit)                                                      \
+  X(PFNGLPROGRAMUNIFORM1IPROC, ProgramUniform1i)                                                    \
+  X(PFNGLPROGRAMUNIFORM1FPROC, ProgramUniform1f)                                                    \
+  X(PFNGLPROGRAMUNIFORM3FPROC, ProgramUniform3f)                                                    \
+  X(PFNGLPROGRAMUNIFORMMATRIX4FVPROC, ProgramUniformMatrix4fv)
 
 struct GlApi {
 #define DUSK_GL_MEMBER(type, name) type name = nullptr;

@@ -85,7 +85,7 @@ case_usage_errors() {
   run 2
   contains err.txt "A subcommand is required"
   run 2 bkae
-  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, diff, schema'
+  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, render, diff, schema'
   run 2 --cache x bogus
   contains err.txt 'unknown command "bogus"'
   run 2 bake --no-such-flag
@@ -594,6 +594,56 @@ case_gl_info() {
   contains err.txt "--gl vulkan: expected osmesa or egl"
   run 2 info
   contains err.txt "give a FILE to describe, or --gl"
+}
+
+case_render() {
+  sed 's|output: renders/times.####.exr|output: renders/times.####.exr\n  preview: previews/times.####.png|' "$SRC/tests/golden/render_times/scene.yaml" > scene.yaml
+  run 0 render scene.yaml --json
+  json out.txt "assert d['frames']==3 and d['skipped']==0 and d['resolution']==[320,180], d"
+  for f in 0000 0001 0002; do [[ -f renders/times.$f.exr && -f previews/times.$f.png ]] || fail "frame $f missing"; done
+  run 0 info renders/times.0001.exr --json
+  json out.txt "p=d['parts'][0]; assert sorted(c.split()[0] for c in p['channels'])==['A','B','G','R','Z'] and p['compression']=='zip' and p['attributes']['dusk:frame']=='1' and abs(float(p['attributes']['dusk:time_of_day'])-18.0)<1e-4, p"
+  exrheader renders/times.0001.exr > header.txt
+  contains header.txt "worldToCamera"
+  contains header.txt "worldToNDC"
+  # The same config gives the same bytes.
+  mkdir again && (cd again && "$DUSK" render ../scene.yaml -q) || fail "second render failed"
+  cmp renders/times.0002.exr again/renders/times.0002.exr || fail "two renders of one config differ"
+  cmp previews/times.0000.png again/previews/times.0000.png || fail "two previews of one config differ"
+  # OSMesa and EGL agree within the golden thresholds.
+  mkdir egl && (cd egl && "$DUSK" render ../scene.yaml --gl egl -q) || fail "EGL render failed"
+  run 0 diff egl/renders renders --failpercent 1 --hardfail 1000
+  # --resume skips complete frames and redoes a damaged one.
+  truncate -s 100 renders/times.0001.exr
+  run 0 render scene.yaml --resume --json
+  json out.txt "assert d['frames']==1 and d['skipped']==2, d"
+  run 0 render scene.yaml --frames 2 --resolution 64x36 --json
+  json out.txt "assert d['frames']==1 and d['resolution']==[64,36], d"
+  no_temp_files renders
+}
+
+case_render_errors() {
+  base="$SRC/tests/golden/render_times/scene.yaml"
+  sed 's|  terrain: {stride: 1}|  terrain: {heightmap: iland, stride: 1}|' "$base" > missing.yaml
+  run 2 render missing.yaml
+  contains err.txt 'render.terrain.heightmap: no asset "iland" in the scene'"'"'s bake section (did you mean "island"?)'
+  python3 - "$base" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+i = text.index("  camera:")
+open("onekey.yaml", "w").write(text[:i] + "  camera:\n    - {frame: 0, position: [0.0, 100.0, 0.0], look_at: [1.0, 0.0, 0.0]}\n")
+open("nan.yaml", "w").write(text[:i] + "  camera:\n    - {frame: 0, position: [.nan, 100.0, 0.0], look_at: [1.0, 0.0, 0.0]}\n    - {frame: 2, position: [0.0, 100.0, 0.0], look_at: [1.0, 0.0, 0.0]}\n")
+PY
+  run 2 render onekey.yaml
+  contains err.txt "render.camera: a camera path needs at least 2 keyframes, got 1"
+  run 2 render nan.yaml
+  contains err.txt "render.camera[0].position[0]: expected a finite number"
+  run 2 render "$base" --frames 5
+  contains err.txt "the sequence has frames 0-2"
+  echo "a file" > renders
+  run 1 render "$base"
+  contains err.txt "cannot create the output directory renders"
+  [[ -z $(find . -name 'times.*') ]] || fail "a failed render left frames behind"
 }
 
 "case_$CASE"

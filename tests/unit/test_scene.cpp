@@ -54,7 +54,7 @@ TEST(Scene, Errors) {
   EXPECT_EQ(errorOf("seed: 1\n"), "scene.yaml:1:1: bake: missing required key: expected a mapping");
   EXPECT_EQ(errorOf("bake: {}\n"), "scene.yaml:1:7: bake: expected at least one asset");
   EXPECT_EQ(errorOf("seed: -1\nbake:\n  icosphere: {}\n"), "scene.yaml:1:7: seed: expected an integer in 0..4294967295, got -1");
-  EXPECT_EQ(errorOf("bake:\n  icosphere: {}\nrender: {}\n"), "scene.yaml:3:1: render: unknown key; allowed here: bake, seed");
+  EXPECT_EQ(errorOf("bake:\n  icosphere: {}\nrendr: {}\n"), "scene.yaml:3:1: rendr: unknown key (did you mean \"render\"?)");
 }
 
 TEST(Scene, XKeysHoldAnchors) {

@@ -1,0 +1,218 @@
+// dusk render [SCENE.yaml]: bakes what the scene's render section needs, renders its frames on a
+// headless GL context and writes them (EXR, and PNG previews) on a background thread.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "bake/core/error.h"
+#include "bake/core/frames.h"
+#include "bake/core/hash.h"
+#include "bake/core/version.h"
+#include "bake/io/exr_io.h"
+#include "bake/io/image_io.h"
+#include "cli/commands.h"
+#include "render/output/preview.h"
+#include "render/renderer.h"
+
+namespace dusk::cli {
+
+namespace fs = std::filesystem;
+
+void addRenderCommand(CLI::App& app, RenderOptions& o) {
+  CLI::App* cmd = app.add_subcommand("render", "render the scene's time-lapse to scene-linear EXR frames (and previews) on a headless GL context");
+  cmd->add_option("scene", o.scene, "scene file (YAML); default: the built-in configs/island.yaml");
+  cmd->add_option("--frames", o.frames, "render only these frames: A-B, A-BxS or N");
+  cmd->add_option("--resolution", o.resolution, "WxH, overriding the scene's resolution");
+  cmd->add_option("--gl", o.gl, "GL backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
+  cmd->add_option("--shader-dir", o.shader_dir, "read the shaders from this directory instead of the built-in ones");
+  cmd->add_flag("--resume", o.resume, "skip frames whose outputs exist and read completely");
+}
+
+namespace {
+
+struct Job {
+  int frame;
+  Image image;
+};
+
+// Writes frames (EXR, then the preview) on its own thread, each file atomically.
+class FrameWriter {
+ public:
+  FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common)
+      : settings_(s), common_(std::move(common)), thread_([this] { run(); }) {
+    if (s.preview) preview_ = std::make_unique<render::Preview>(s.view);
+  }
+  ~FrameWriter() { finish(); }
+  void push(Job job) {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return queue_.size() < 2 || error_; });  // bounded: at most two frames waiting
+    queue_.push_back(std::move(job));
+    ready_.notify_all();
+  }
+  void finish() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+      ready_.notify_all();
+    }
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void run() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) return;
+        job = std::move(queue_.front());
+        queue_.pop_front();
+        ready_.notify_all();
+      }
+      try {
+        write(job);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+        queue_.clear();
+        ready_.notify_all();
+        return;
+      }
+    }
+  }
+  void write(Job& job) {
+    for (const auto& [k, v] : common_) job.image.attributes[k] = v;
+    io::ExrOptions half;
+    half.half = true;
+    half.compression = "zip";
+    io::writeExr(settings_.output.name(job.frame), job.image, half);
+    if (preview_) {
+      Image linear = job.image;
+      const float k = static_cast<float>(std::exp2(settings_.exposure));
+      for (size_t p = 0; p < linear.pixelCount(); ++p) {
+        for (int c = 0; c < 3; ++c) linear.pixels[p * linear.channelCount() + c] *= k;
+      }
+      io::ImageWriteOptions eight;
+      eight.bits = 8;
+      io::writeImage(settings_.preview->name(job.frame), preview_->apply(linear), eight);
+    }
+  }
+  const render::RenderSettings& settings_;
+  std::map<std::string, ImageAttribute> common_;
+  std::unique_ptr<render::Preview> preview_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Job> queue_;
+  bool done_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+bool complete(const render::RenderSettings& s, int frame) {
+  std::error_code ec;
+  if (!fs::exists(s.output.name(frame), ec)) return false;
+  if (s.preview && !fs::exists(s.preview->name(frame), ec)) return false;
+  try {
+    io::readExr(s.output.name(frame));
+    if (s.preview) io::readImage(s.preview->name(frame));
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+int runRender(const GlobalOptions& global, const RenderOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ConfigDocument doc = options.scene ? loadConfigFile(*options.scene) : bake::defaultScene();
+  bake::BakeScene scene = bake::readBakeScene(doc);
+  render::RenderSettings s = render::readRenderSettings(doc, scene);
+  if (!options.resolution.empty()) {
+    static const std::regex kRes("([0-9]{1,5})x([0-9]{1,5})");
+    std::smatch m;
+    if (!std::regex_match(options.resolution, m, kRes)) throw usageError(fmt::format("--resolution {}: expected WxH, e.g. 320x180", options.resolution));
+    s.width = std::stoi(m[1].str());
+    s.height = std::stoi(m[2].str());
+    if (s.width < 16 || s.height < 16) throw usageError("--resolution: at least 16x16");
+  }
+  std::vector<long> frames;
+  if (options.frames.empty()) {
+    for (int f = 0; f < s.frames; ++f) frames.push_back(f);
+  } else {
+    frames = parseFrameRange(options.frames, "--frames");
+    if (frames.back() >= s.frames) throw usageError(fmt::format("--frames {}: the sequence has frames 0-{}", options.frames, s.frames - 1));
+  }
+  if (s.preview) render::Preview check(s.view);  // a bad view is a usage error before any work
+
+  // Bake what the render needs (cached assets are only checked).
+  const std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
+  const std::vector<size_t> order = bake::bakeOrder(scene, needed);
+  bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
+  std::vector<bake::StoreEntry> entries;
+  {
+    Progress progress(global.quiet ? ProgressMode::kOff : ProgressMode::kOff, order.size());
+    entries = bakeAll(store, scene, order, false, global.effectiveJobs(), progress);
+  }
+  render::AssetFiles files;
+  for (size_t k = 0; k < order.size(); ++k) {
+    for (const auto& f : entries[k].files) files[scene.assets[order[k]].name].push_back(f.path);
+  }
+  for (const FramePattern* p : {&s.output, s.preview ? &*s.preview : nullptr}) {
+    if (!p) continue;
+    fs::path dir = fs::path(p->name(0)).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) fs::create_directories(dir, ec);
+    if (ec) throw runtimeError(fmt::format("cannot create the output directory {}: {}", dir.string(), ec.message()));
+  }
+
+  auto context = render::GlContext::create(render::parseGlBackend(options.gl));
+  render::Renderer renderer(*context, s, files, options.shader_dir);
+  std::map<std::string, ImageAttribute> common = {{"dusk_version", std::string(kVersion)},
+                                                  {"config_xxh3", hashBytes(doc.text).hex()},
+                                                  {"gl_renderer", context->info().renderer}};
+  FrameWriter writer(s, common);
+  Progress progress(progressModeFor(global.progress, global.quiet, ::isatty(STDERR_FILENO) == 1), frames.size());
+  size_t rendered = 0, skipped = 0;
+  double render_seconds = 0;
+  for (long f : frames) {
+    const std::string name = fmt::format("frame {}", f);
+    if (options.resume && complete(s, static_cast<int>(f))) {
+      ++skipped;
+      progress.finished(name, "exists");
+      continue;
+    }
+    progress.started(name);
+    const auto t0 = std::chrono::steady_clock::now();
+    Image img = renderer.render(static_cast<int>(f));
+    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++rendered;
+    writer.push({static_cast<int>(f), std::move(img)});
+    const double per = render_seconds / static_cast<double>(rendered);
+    progress.finished(name, fmt::format("{} (ETA {})", formatSeconds(per), formatSeconds(per * static_cast<double>(frames.size() - rendered - skipped))));
+  }
+  writer.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (global.json) {
+    nlohmann::json out = {{"frames", rendered}, {"skipped", skipped}, {"seconds", seconds}, {"render_seconds", render_seconds},
+                          {"output", s.output.name(0)}, {"resolution", {s.width, s.height}}, {"gl", context->info().renderer}};
+    std::fputs((out.dump(2) + "\n").c_str(), stdout);
+  } else if (!global.quiet) {
+    std::fputs(fmt::format("{} frames rendered{} at {}x{} in {} ({} per frame on {}); {}\n", rendered,
+                           skipped ? fmt::format(", {} existing skipped", skipped) : "", s.width, s.height, formatSeconds(seconds),
+                           formatSeconds(rendered ? render_seconds / static_cast<double>(rendered) : 0.0), context->info().renderer,
+                           s.output.prefix + "*" + s.output.suffix).c_str(), stdout);
+  }
+  return 0;
+}
+
+}  // namespace dusk::cli

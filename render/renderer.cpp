@@ -1,0 +1,264 @@
+#include "render/renderer.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "bake/core/atomic_file.h"
+#include "bake/core/error.h"
+#include "bake/gen/terrain.h"
+#include "bake/io/draco_io.h"
+#include "bake/io/exr_io.h"
+#include "render/gl/framebuffer.h"
+#include "render/gl/shader.h"
+
+namespace dusk::render {
+
+double gradientU(double e) {
+  if (e >= 30.0) return 0.0;
+  if (e >= 10.0) return 0.3 * (30.0 - e) / 20.0;
+  if (e >= -10.0) return 0.5 - 0.02 * e;
+  if (e >= -18.0) return 0.7 + 0.3 * (-10.0 - e) / 8.0;
+  return 1.0;
+}
+
+namespace {
+
+constexpr double kNear = 0.5, kFar = 20000.0;
+
+struct MeshGpu {
+  const GlApi* gl = nullptr;
+  GLuint vao = 0, positions = 0, uvs = 0, indices = 0;
+  GLsizei count = 0;
+  void upload(const GlApi& api, const Mesh& m) {
+    gl = &api;
+    gl->CreateVertexArrays(1, &vao);
+    gl->CreateBuffers(1, &positions);
+    gl->NamedBufferData(positions, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)), m.positions.data(), GL_STATIC_DRAW);
+    gl->VertexArrayVertexBuffer(vao, 0, positions, 0, sizeof(glm::vec3));
+    gl->VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    gl->VertexArrayAttribBinding(vao, 0, 0);
+    gl->EnableVertexArrayAttrib(vao, 0);
+    if (!m.uvs.empty()) {
+      gl->CreateBuffers(1, &uvs);
+      gl->NamedBufferData(uvs, static_cast<GLsizeiptr>(m.uvs.size() * sizeof(glm::vec2)), m.uvs.data(), GL_STATIC_DRAW);
+      gl->VertexArrayVertexBuffer(vao, 2, uvs, 0, sizeof(glm::vec2));
+      gl->VertexArrayAttribFormat(vao, 2, 2, GL_FLOAT, GL_FALSE, 0);
+      gl->VertexArrayAttribBinding(vao, 2, 2);
+      gl->EnableVertexArrayAttrib(vao, 2);
+    }
+    gl->CreateBuffers(1, &indices);
+    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+    gl->VertexArrayElementBuffer(vao, indices);
+    count = static_cast<GLsizei>(m.indices.size());
+  }
+  void draw() const {
+    gl->BindVertexArray(vao);
+    gl->DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  }
+  ~MeshGpu() {
+    if (!gl) return;
+    gl->DeleteVertexArrays(1, &vao);
+    GLuint buffers[] = {positions, uvs, indices};
+    gl->DeleteBuffers(3, buffers);
+  }
+};
+
+// RGBA float pixels of an image's channels `names` (missing ones: 0, alpha 1).
+std::vector<float> rgba(const Image& img, const std::vector<std::string>& names) {
+  std::vector<float> out(img.pixelCount() * 4);
+  std::vector<std::optional<size_t>> idx;
+  for (const std::string& n : names) idx.push_back(img.channelIndex(n));
+  for (size_t p = 0; p < img.pixelCount(); ++p) {
+    for (size_t c = 0; c < 4; ++c) {
+      out[p * 4 + c] = c < idx.size() && idx[c] ? img.pixels[p * img.channelCount() + *idx[c]] : (c == 3 ? 1.0f : 0.0f);
+    }
+  }
+  return out;
+}
+
+GLuint texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v) {
+  GLuint t = 0;
+  gl.CreateTextures(GL_TEXTURE_2D, 1, &t);
+  gl.TextureStorage2D(t, 1, format, img.width, img.height);
+  std::vector<float> data = rgba(img, channels);
+  gl.TextureSubImage2D(t, 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, data.data());
+  gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_u));
+  gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_v));
+  return t;
+}
+
+const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string& name, size_t index, const char* what) {
+  auto it = assets.find(name);
+  if (it == assets.end() || it->second.size() <= index) throw runtimeError(fmt::format("the {} asset {} has not been baked", what, name));
+  return it->second[index];
+}
+
+}  // namespace
+
+struct Renderer::Gpu {
+  std::unique_ptr<Program> sky, terrain;
+  std::unique_ptr<Framebuffer> fb;
+  MeshGpu dome, ground;
+  GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0;
+  const GlApi* gl = nullptr;
+  ~Gpu() {
+    if (!gl) return;
+    GLuint t[] = {gradient, stars, normals, albedo, detail};
+    gl->DeleteTextures(5, t);
+  }
+};
+
+Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles& assets, const std::optional<std::filesystem::path>& shader_dir)
+    : context_(context), settings_(s), gpu_(std::make_unique<Gpu>()) {
+  const GlApi& gl = context.gl();
+  gpu_->gl = &gl;
+  gpu_->sky = std::make_unique<Program>(context, "sky.vert", "sky.frag", shader_dir);
+  gpu_->terrain = std::make_unique<Program>(context, "terrain.vert", "terrain.frag", shader_dir);
+  gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, true);
+
+  // Dome: the baked geodesic sphere (its .drc).
+  io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
+  gpu_->dome.upload(gl, dome.mesh);
+  // Terrain grid from the heightmap.
+  bake::Heightmap height = bake::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
+  gpu_->ground.upload(gl, bake::terrainMesh(height, std::min(s.stride, std::max(1, std::min(height.width, height.height) - 1))));
+
+  gpu_->gradient = texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
+                             GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  const auto& star_files = assets.at(s.stars);
+  if (star_files.size() < 2) throw runtimeError(fmt::format("the star asset {} has no equirect map: set equirect_width > 0", s.stars));
+  gpu_->stars = texture2D(gl, io::readExr(star_files[1]), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
+  gpu_->normals = texture2D(gl, io::readExr(fileOf(assets, s.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
+                            GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  // Materials: the four layers as texture arrays (albedo and detail normals), mipmapped.
+  std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.materials, 0, "materials"));
+  const int size = layers.at(0).image.width;
+  auto array = [&](const std::vector<std::string>& channels) {
+    GLuint t = 0;
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &t);
+    const int levels = 1 + static_cast<int>(std::floor(std::log2(size)));
+    gl.TextureStorage3D(t, levels, GL_RGBA16F, size, size, static_cast<GLsizei>(layers.size()));
+    for (size_t i = 0; i < layers.size(); ++i) {
+      std::vector<float> data = rgba(layers[i].image, channels);
+      gl.TextureSubImage3D(t, 0, 0, 0, static_cast<GLint>(i), size, size, 1, GL_RGBA, GL_FLOAT, data.data());
+    }
+    gl.GenerateTextureMipmap(t);
+    gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+  };
+  gpu_->albedo = array({"albedo.R", "albedo.G", "albedo.B"});
+  gpu_->detail = array({"normal.X", "normal.Y", "normal.Z"});
+  // Layer heights (metres) and specular, from the heightmap's range and the materials' attributes.
+  const GLuint tp = gpu_->terrain->id();
+  const float hi = height.z.empty() ? 1.0f : std::max(1.0f, *std::max_element(height.z.begin(), height.z.end()));
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_start"), 0.0f, 1.5f, 0.0f, 0.8f * hi);
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_blending"), 1.0f, 4.0f, 1.0f, std::max(1.0f, 0.08f * hi));
+  float spec[4] = {0, 0, 0, 0}, shine[4] = {8, 8, 8, 8};
+  for (size_t i = 0; i < std::min<size_t>(4, layers.size()); ++i) {
+    auto& a = layers[i].image.attributes;
+    if (auto it = a.find("specular_intensity"); it != a.end() && std::holds_alternative<float>(it->second)) spec[i] = std::get<float>(it->second);
+    if (auto it = a.find("shininess"); it != a.end() && std::holds_alternative<float>(it->second)) shine[i] = std::get<float>(it->second);
+  }
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_specular"), spec[0], spec[1], spec[2], spec[3]);
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_shininess"), shine[0], shine[1], shine[2], shine[3]);
+  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("albedo"), 1);
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("detail"), 2);
+  const GLuint sp = gpu_->sky->id();
+  gl.ProgramUniform1i(sp, gpu_->sky->uniform("gradient"), 3);
+  gl.ProgramUniform1i(sp, gpu_->sky->uniform("stars"), 4);
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("sky_intensity"), static_cast<float>(s.sky_intensity));
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("star_exposure"), static_cast<float>(s.star_exposure));
+  context.check("renderer set-up");
+}
+
+Renderer::~Renderer() = default;
+
+Image Renderer::render(int frame) {
+  const GlApi& gl = context_.gl();
+  const RenderSettings& s = settings_;
+  const double hours = s.frames > 1 ? s.start_hours + (s.end_hours - s.start_hours) * frame / (s.frames - 1.0) : s.start_hours;
+  const Sun sun = sunAt(s.sun, std::fmod(hours, 24.0));
+  const CameraPose pose = CameraPath(s.camera).at(static_cast<double>(frame));
+  const glm::dmat4 view = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
+  const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
+  const glm::mat4 view_projection(proj * view);
+  const glm::mat4 rotation_projection(proj * glm::dmat4(glm::dmat3(view)));
+
+  gpu_->fb->bind();
+  gl.ClearColor(0, 0, 0, 1);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
+  // Sky first, at the far plane, without depth.
+  gl.Disable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_FALSE);
+  const GLuint sp = gpu_->sky->id();
+  gl.UseProgram(sp);
+  gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
+  gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_direction"), sd.x, sd.y, sd.z);
+  gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_color"), sc.x, sc.y, sc.z);
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
+  gl.BindTextureUnit(3, gpu_->gradient);
+  gl.BindTextureUnit(4, gpu_->stars);
+  gpu_->dome.draw();
+  // Terrain.
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_TRUE);
+  gl.DepthFunc(GL_LESS);
+  const GLuint tp = gpu_->terrain->id();
+  gl.UseProgram(tp);
+  gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("sun_direction"), sd.x, sd.y, sd.z);
+  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("sun_color"), sc.x, sc.y, sc.z);
+  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("ambient"), amb.x, amb.y, amb.z);
+  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("camera_position"), cam.x, cam.y, cam.z);
+  gl.BindTextureUnit(0, gpu_->normals);
+  gl.BindTextureUnit(1, gpu_->albedo);
+  gl.BindTextureUnit(2, gpu_->detail);
+  gpu_->ground.draw();
+  gl.Finish();
+  context_.check("frame");
+
+  std::vector<float> color = gpu_->fb->readColor();
+  std::vector<float> depth = gpu_->fb->readDepth();
+  Image img;
+  img.width = s.width;
+  img.height = s.height;
+  img.channels = {"R", "G", "B", "A", "Z"};
+  img.pixels.resize(img.pixelCount() * 5);
+  for (size_t p = 0; p < img.pixelCount(); ++p) {
+    for (int c = 0; c < 4; ++c) img.pixels[p * 5 + c] = c == 3 ? 1.0f : color[p * 4 + c];
+    const double d = depth[p];
+    // GL depth in [0, 1] back to the distance along the view axis; the sky is "infinitely" far.
+    img.pixels[p * 5 + 4] = d >= 1.0 ? 65504.0f : static_cast<float>(kNear * kFar / (kFar - d * (kFar - kNear)));
+  }
+  img.attributes["frame"] = frame;
+  img.attributes["time_of_day"] = static_cast<float>(hours);
+  img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
+  img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
+  img.attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
+  // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
+  // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.
+  auto rowMajor = [](const glm::dmat4& m) {
+    std::array<float, 16> out{};
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) out[static_cast<size_t>(r * 4 + c)] = static_cast<float>(m[r][c]);
+    }
+    return out;
+  };
+  img.matrices["worldToCamera"] = rowMajor(view);
+  img.matrices["worldToNDC"] = rowMajor(proj * view);
+  return img;
+}
+
+}  // namespace dusk::render

@@ -1,0 +1,102 @@
+#include "render/scene/render_scene.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <stdexcept>
+
+namespace dusk::render {
+
+namespace {
+
+std::string assetOf(const ConfigMap& map, const char* key, const bake::BakeScene& scene, const std::vector<std::string>& generators,
+                    const std::string& fallback) {
+  std::string name = map.string(key, fallback);
+  std::vector<std::string> names;
+  for (const bake::AssetRequest& a : scene.assets) {
+    names.push_back(a.name);
+    if (a.name == name) {
+      if (std::find(generators.begin(), generators.end(), a.generator->name) == generators.end()) {
+        throw map.error(key, fmt::format("asset {} is made by {}; expected an asset made by {}", name, a.generator->name, fmt::join(generators, " or ")));
+      }
+      return name;
+    }
+  }
+  std::string message = fmt::format("no asset \"{}\" in the scene's bake section", name);
+  if (auto guess = closestMatch(name, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
+  throw map.error(key, message);
+}
+
+glm::dvec3 vec3(const ConfigMap& map, const char* key, double lo, double hi) {
+  auto v = map.numbers(key, 3, lo, hi);
+  return {v[0], v[1], v[2]};
+}
+
+FramePattern pattern(const ConfigMap& map, const char* key, std::optional<std::string> fallback) {
+  std::string text = map.string(key, std::move(fallback));
+  auto p = parseFramePattern(text);
+  if (!p) throw map.error(key, fmt::format("\"{}\" has no frame number: use a run of # or %04d, e.g. renders/island.####.exr", text));
+  return *p;
+}
+
+}  // namespace
+
+RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeScene& scene) {
+  ConfigMap root = ConfigMap::root(doc);
+  ConfigMap r = root.map("render");
+  RenderSettings s;
+  auto res = r.numbers("resolution", 2, 16, 16384, std::vector<double>{960, 540});
+  if (res[0] != std::floor(res[0]) || res[1] != std::floor(res[1])) throw r.error("resolution", "expected whole pixels");
+  s.width = static_cast<int>(res[0]);
+  s.height = static_cast<int>(res[1]);
+  s.frames = static_cast<int>(r.integer("frames", 1, 100000, 48));
+  if (auto t = r.optionalMap("time")) {
+    s.start_hours = t->number("start", 0, 24, 5.5);
+    s.end_hours = t->number("end", 0, 48, 21.0);
+    t->finish();
+  }
+  s.output = pattern(r, "output", std::string("renders/island.####.exr"));
+  if (r.has("preview")) s.preview = pattern(r, "preview", std::nullopt);
+  s.view = r.string("view", "ACES 1.0 - SDR Video");
+  s.exposure = r.number("exposure", -20, 20, 0.0);
+  if (auto sun = r.optionalMap("sun")) {
+    s.sun.latitude_deg = sun->number("latitude", -90, 90, s.sun.latitude_deg);
+    s.sun.declination_deg = sun->number("declination", -23.44, 23.44, s.sun.declination_deg);
+    s.sun.intensity = sun->number("intensity", 0, 1e6, s.sun.intensity);
+    s.sun.ambient = sun->number("ambient", 0, 1e6, s.sun.ambient);
+    sun->finish();
+  }
+  ConfigMap terrain = r.map("terrain");
+  s.heightmap = assetOf(terrain, "heightmap", scene, {"island_heightmap", "heightmap_file"}, "island");
+  s.normal_map = assetOf(terrain, "normal_map", scene, {"normal_map"}, "island_normals");
+  s.materials = assetOf(terrain, "materials", scene, {"terrain_materials"}, "materials");
+  s.stride = static_cast<int>(terrain.integer("stride", 1, 64, 4));
+  s.material_scale = terrain.number("material_scale", 0.01, 1e5, 24);
+  terrain.finish();
+  ConfigMap sky = r.map("sky");
+  s.dome = assetOf(sky, "dome", scene, {"icosphere"}, "sky_dome");
+  s.gradient = assetOf(sky, "gradient", scene, {"sky_gradient"}, "sky");
+  s.stars = assetOf(sky, "stars", scene, {"star_field"}, "stars");
+  s.sky_intensity = sky.number("intensity", 0, 1e6, 1.0);
+  s.star_exposure = sky.number("star_exposure", 0, 1e9, 300);
+  sky.finish();
+  std::vector<CameraKey> keys;
+  for (const ConfigMap& k : r.maps("camera")) {
+    CameraKey ck;
+    ck.time = static_cast<double>(k.integer("frame", 0, 100000));
+    ck.position = vec3(k, "position", -1e7, 1e7);
+    ck.orientation = lookAt(ck.position, vec3(k, "look_at", -1e7, 1e7));
+    ck.fov_deg = k.number("fov", 1, 170, 50);
+    k.finish();
+    keys.push_back(ck);
+  }
+  try {
+    s.camera = CameraPath(keys).keys();
+  } catch (const std::invalid_argument& e) {
+    throw r.error("camera", e.what());
+  }
+  r.finish();
+  return s;
+}
+
+}  // namespace dusk::render

@@ -1,0 +1,57 @@
+// The render section of a scene file: what `dusk render` draws and writes.
+//
+//   render:
+//     resolution: [960, 540]          # pixels
+//     frames: 48
+//     time: {start: 5.5, end: 21.0}   # local solar hours of the first and last frame
+//     output: renders/island.####.exr # '#' run or %04d: the frame number
+//     preview: renders/island.####.png  # optional, through OpenColorIO (view below)
+//     view: ACES 1.0 - SDR Video
+//     exposure: 0.0                   # stops applied to the previews only
+//     sun: {latitude: 35, declination: 10, intensity: 3.0, ambient: 0.35}
+//     terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 4,
+//               material_scale: 24}
+//     sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300}
+//     camera:                         # at least 2 keyframes, by frame number
+//       - {frame: 0, position: [-900, 160, 900], look_at: [0, 20, 0], fov: 50}
+//       - {frame: 47, position: [900, 200, 700], look_at: [0, 30, 0], fov: 45}
+//
+// Relative output paths are relative to the current directory. Every asset name must be an asset
+// of the scene's bake section made by the right generator.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bake/core/config.h"
+#include "bake/core/frames.h"
+#include "bake/store/scene.h"
+#include "render/scene/animation.h"
+#include "render/sun.h"
+
+namespace dusk::render {
+
+struct RenderSettings {
+  int width = 960, height = 540;
+  int frames = 48;
+  double start_hours = 5.5, end_hours = 21.0;
+  FramePattern output;
+  std::optional<FramePattern> preview;
+  std::string view;
+  double exposure = 0;
+  SunOrbit sun;
+  std::string heightmap, normal_map, materials;
+  int stride = 4;
+  double material_scale = 24;
+  std::string dome, gradient, stars;
+  double sky_intensity = 1.0;
+  double star_exposure = 300;
+  std::vector<CameraKey> camera;  // time = frame number
+};
+
+// Reads and checks doc's `render` section against the scene's assets; config Errors (exit 2).
+RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeScene& scene);
+
+}  // namespace dusk::render
