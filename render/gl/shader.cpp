@@ -84,6 +84,17 @@ std::string mapShaderLog(const std::string& log, const ShaderSource& source) {
 
 namespace {
 
+// The info log of a shader or program (GetShaderiv/GetShaderInfoLog or the Program pair).
+template <typename GetIv, typename GetLog>
+std::string infoLog(GLuint object, GetIv get_iv, GetLog get_log) {
+  GLint length = 0;
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
+  get_log(object, length, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
 GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std::optional<std::filesystem::path>& dir) {
   ShaderSource src = loadShader(name, dir);
   GLuint shader = gl.CreateShader(type);
@@ -93,12 +104,8 @@ GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std:
   GLint ok = 0;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-    gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+    std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
     gl.DeleteShader(shader);
-    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
     throw runtimeError(fmt::format("cannot compile shader {}:\n{}", name, mapShaderLog(log, src)));
   }
   return shader;
@@ -126,10 +133,7 @@ Program::Program(const GlContext& context, const std::string& vertex, const std:
   GLint ok = 0;
   gl_.GetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    gl_.GetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-    gl_.GetProgramInfoLog(id_, length, nullptr, log.data());
+    std::string log = infoLog(id_, gl_.GetProgramiv, gl_.GetProgramInfoLog);
     gl_.DeleteProgram(id_);
     throw runtimeError(fmt::format("cannot link shaders {} + {}:\n{}", vertex, fragment, log));
   }
