@@ -155,7 +155,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (s.preview) render::Preview check(s.view);  // a bad view is a usage error before any work
 
   // Bake what the render needs (cached assets are only checked).
-  const std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
+  std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
+  if (!s.clouds.empty()) needed.push_back(s.clouds);
   const std::vector<size_t> order = bake::bakeOrder(scene, needed);
   bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
   std::vector<bake::StoreEntry> entries;

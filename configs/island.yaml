@@ -105,7 +105,9 @@ render:
   exposure: 0.0                 # stops, previews only
   sun: {latitude: 35.0, declination: 12.0, intensity: 3.0, ambient: 0.35}
   terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 4, material_scale: 24.0}
-  sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0}
+  sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0,
+        clouds: clouds, cloud_height: 1500.0, cloud_scale: 6000.0, cloud_cover: 0.62,
+        wind: {speed: 0.00002, period: 1800.0, spread: 25.0, direction: 30.0}}
   camera:                       # keyframes by frame number; Catmull-Rom between them
     - {frame: 0, position: [-1500.0, 140.0, 1200.0], look_at: [0.0, 20.0, 0.0], fov: 50.0}
     - {frame: 24, position: [-200.0, 220.0, 1600.0], look_at: [0.0, 30.0, 0.0], fov: 48.0}

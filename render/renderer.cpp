@@ -105,12 +105,12 @@ struct Renderer::Gpu {
   std::unique_ptr<Program> sky, terrain;
   std::unique_ptr<Framebuffer> fb;
   MeshGpu dome, ground;
-  GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0;
+  GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0;
   const GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
-    GLuint t[] = {gradient, stars, normals, albedo, detail};
-    gl->DeleteTextures(5, t);
+    GLuint t[] = {gradient, stars, normals, albedo, detail, clouds};
+    gl->DeleteTextures(6, t);
   }
 };
 
@@ -179,6 +179,29 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.ProgramUniform1i(sp, gpu_->sky->uniform("stars"), 4);
   gl.ProgramUniform1f(sp, gpu_->sky->uniform("sky_intensity"), static_cast<float>(s.sky_intensity));
   gl.ProgramUniform1f(sp, gpu_->sky->uniform("star_exposure"), static_cast<float>(s.star_exposure));
+  // Clouds: the volume's first channel (report: Y density; nubis: R, Perlin-Worley) as a 3D texture.
+  gl.ProgramUniform1i(sp, gpu_->sky->uniform("clouds"), 5);
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_amount"), s.clouds.empty() ? 0.0f : 1.0f);
+  if (!s.clouds.empty()) {
+    std::vector<io::ExrPart> slices = io::readExrParts(fileOf(assets, s.clouds, 0, "clouds"));
+    const int w = slices.at(0).image.width, h = slices.at(0).image.height, d = static_cast<int>(slices.size());
+    std::vector<float> voxels;
+    voxels.reserve(static_cast<size_t>(w) * h * d);
+    for (const io::ExrPart& slice : slices) {
+      const size_t nc = slice.image.channelCount();
+      for (size_t p = 0; p < slice.image.pixelCount(); ++p) voxels.push_back(slice.image.pixels[p * nc]);
+    }
+    gl.CreateTextures(GL_TEXTURE_3D, 1, &gpu_->clouds);
+    gl.TextureStorage3D(gpu_->clouds, 1, GL_R16F, w, h, d);
+    gl.TextureSubImage3D(gpu_->clouds, 0, 0, 0, 0, w, h, d, GL_RED, GL_FLOAT, voxels.data());
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) gl.TextureParameteri(gpu_->clouds, wrap, GL_REPEAT);
+    gl.TextureParameteri(gpu_->clouds, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TextureParameteri(gpu_->clouds, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_height"), static_cast<float>(s.cloud_height));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_scale"), static_cast<float>(s.cloud_scale));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_cover"), static_cast<float>(s.cloud_cover));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_softness"), static_cast<float>(s.cloud_softness));
+  }
   context.check("renderer set-up");
 }
 
@@ -208,8 +231,15 @@ Image Renderer::render(int frame) {
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_direction"), sd.x, sd.y, sd.z);
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_color"), sc.x, sc.y, sc.z);
   gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
+  gl.ProgramUniform3f(sp, gpu_->sky->uniform("ambient"), amb.x, amb.y, amb.z);
+  gl.ProgramUniform3f(sp, gpu_->sky->uniform("camera_position"), cam.x, cam.y, cam.z);
+  const double seconds = (hours - s.start_hours) * 3600.0;
+  const WindState wind = windAt(s.wind, seconds);
+  gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
+                      static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
   gl.BindTextureUnit(3, gpu_->gradient);
   gl.BindTextureUnit(4, gpu_->stars);
+  if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
   gpu_->dome.draw();
   // Terrain.
   gl.Enable(GL_DEPTH_TEST);
@@ -246,6 +276,7 @@ Image Renderer::render(int frame) {
   img.attributes["time_of_day"] = static_cast<float>(hours);
   img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
   img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
+  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
   img.attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.

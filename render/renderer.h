@@ -1,8 +1,9 @@
-// The frame renderer: the sky dome (baked gradient, stars, sun) and the terrain (baked heightmap
+// The frame renderer: the sky dome (baked gradient, stars, sun, clouds on a plane moved by the
+// wind model) and the terrain (baked heightmap
 // as a grid, normal map, material layers) for one time of day and camera pose, into a float
 // framebuffer read back as scene-linear RGBA plus Z (distance along the view axis, metres).
 //
-// Not yet: clouds, geomorphing LOD (the terrain is one grid at `stride`), grass, water, camera
+// Not yet: geomorphing LOD (the terrain is one grid at `stride`), grass, water, camera
 // effects.
 #pragma once
 

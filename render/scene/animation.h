@@ -83,7 +83,7 @@ struct WindParams {
   uint64_t seed = 1;
   double period = 60.0;       // seconds between direction changes
   double spread = 25.0;       // degrees, standard deviation of each change
-  double speed = 0.002;       // texture units per second
+  double speed = 0.00002;     // texture units per second
   double start_angle = 30.0;  // degrees from +X toward +Z
 };
 

@@ -79,6 +79,22 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   s.stars = assetOf(sky, "stars", scene, {"star_field"}, "stars");
   s.sky_intensity = sky.number("intensity", 0, 1e6, 1.0);
   s.star_exposure = sky.number("star_exposure", 0, 1e9, 300);
+  if (sky.has("clouds")) {
+    s.clouds = assetOf(sky, "clouds", scene, {"cloud_volume"}, "");
+    s.cloud_height = sky.number("cloud_height", 10, 1e5, s.cloud_height);
+    s.cloud_scale = sky.number("cloud_scale", 1, 1e7, s.cloud_scale);
+    s.cloud_cover = sky.number("cloud_cover", 0, 1, s.cloud_cover);
+    s.cloud_softness = sky.number("cloud_softness", 0.001, 1, s.cloud_softness);
+    s.cloud_period = sky.number("cloud_period", 1, 1e9, s.cloud_period);
+    s.wind.seed = static_cast<uint64_t>(scene.seed);
+    if (auto wind = sky.optionalMap("wind")) {
+      s.wind.speed = wind->number("speed", 0, 1, s.wind.speed);
+      s.wind.period = wind->number("period", 1, 1e7, s.wind.period);
+      s.wind.spread = wind->number("spread", 0, 180, s.wind.spread);
+      s.wind.start_angle = wind->number("direction", -360, 360, s.wind.start_angle);
+      wind->finish();
+    }
+  }
   sky.finish();
   std::vector<CameraKey> keys;
   for (const ConfigMap& k : r.maps("camera")) {

@@ -48,6 +48,12 @@ struct RenderSettings {
   std::string dome, gradient, stars;
   double sky_intensity = 1.0;
   double star_exposure = 300;
+  // Clouds (optional): a cloud_volume asset mapped on a plane `cloud_height` metres up, one
+  // volume tile per `cloud_scale` metres, z = time (one volume depth per `cloud_period` seconds),
+  // moved by the report's wind model (seeded by the scene seed).
+  std::string clouds;  // empty: no clouds
+  double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
+  WindParams wind;
   std::vector<CameraKey> camera;  // time = frame number
 };
 

@@ -620,6 +620,13 @@ case_render() {
   run 0 render scene.yaml --frames 2 --resolution 64x36 --json
   json out.txt "assert d['frames']==1 and d['resolution']==[64,36], d"
   no_temp_files renders
+  # Clouds: without them the noon sky is another image; the wind direction is recorded.
+  run 0 info renders/times.0000.exr --json
+  json out.txt "assert 'dusk:wind_direction' in d['parts'][0]['attributes']"
+  sed 's|, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6||' scene.yaml > clear.yaml
+  mkdir clear && (cd clear && "$DUSK" render ../clear.yaml --frames 0 -q) || fail "render without clouds failed"
+  run 3 diff clear/renders/times.0000.exr renders/times.0000.exr --json
+  json out.txt "r=d['results'][0]; assert r['fail_percent'] > 5, r['fail_percent']"
 }
 
 case_render_errors() {
