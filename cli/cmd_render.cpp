@@ -45,28 +45,36 @@ struct Job {
 // Writes frames (EXR, then the preview) on its own thread, each file atomically.
 class FrameWriter {
  public:
-  FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common)
-      : settings_(s), common_(std::move(common)), thread_([this] { run(); }) {
+  FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common) : settings_(s), common_(std::move(common)) {
     if (s.preview) preview_ = std::make_unique<render::Preview>(s.view);
+    // Two writers: encoding a frame (ZIP and PNG deflate) costs about as much as rendering one.
+    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { run(); });
   }
-  ~FrameWriter() { finish(); }
+  ~FrameWriter() { stop(); }  // never throws; finish() reports errors
   void push(Job job) {
     std::unique_lock lock(mutex_);
     ready_.wait(lock, [&] { return queue_.size() < 2 || error_; });  // bounded: at most two frames waiting
+    if (error_) std::rethrow_exception(error_);
     queue_.push_back(std::move(job));
     ready_.notify_all();
   }
+  // Waits for every queued frame; rethrows the first write error.
   void finish() {
+    stop();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void stop() {
     {
       std::lock_guard lock(mutex_);
       done_ = true;
       ready_.notify_all();
     }
-    if (thread_.joinable()) thread_.join();
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    for (std::thread& t : threads_) {
+      if (t.joinable()) t.join();
+    }
   }
-
- private:
   void run() {
     for (;;) {
       Job job;
@@ -94,6 +102,7 @@ class FrameWriter {
     io::ExrOptions half;
     half.half = true;
     half.compression = "zip";
+    half.zip_level = 4;  // a little larger than the default 6, much faster to write
     io::writeExr(settings_.output.name(job.frame), job.image, half);
     if (preview_) {
       Image linear = job.image;
@@ -103,6 +112,7 @@ class FrameWriter {
       }
       io::ImageWriteOptions eight;
       eight.bits = 8;
+      eight.level = 3;
       io::writeImage(settings_.preview->name(job.frame), preview_->apply(linear), eight);
     }
   }
@@ -114,7 +124,7 @@ class FrameWriter {
   std::deque<Job> queue_;
   bool done_ = false;
   std::exception_ptr error_;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 bool complete(const render::RenderSettings& s, int frame) {

@@ -121,6 +121,7 @@ void describe(const std::filesystem::path& path, const Image& image, const ExrOp
       display ? Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(display->width - 1, display->height - 1)) : data_window;
   header = Imf::Header(display_window, data_window);
   header.compression() = compressionFor(options.compression, path);
+  if (options.zip_level >= 0) header.zipCompressionLevel() = options.zip_level;
   // OpenEXR converts between pixel types only when reading, so half data is converted here.
   if (options.half) halves.assign(image.pixels.begin(), image.pixels.end());
   const Imf::PixelType type = options.half ? Imf::HALF : Imf::FLOAT;

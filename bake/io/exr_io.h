@@ -18,6 +18,7 @@ namespace dusk::io {
 struct ExrOptions {
   bool half = false;                // 16-bit half floats instead of 32-bit floats
   std::string compression = "zip";  // none, zip, zips, piz, pxr24, b44, dwaa, ...
+  int zip_level = -1;               // zlib level 1..9 for zip/zips; -1: OpenEXR's default
 };
 
 // Writes image to path atomically (a temp file in the same directory, renamed when complete).

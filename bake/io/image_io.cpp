@@ -96,12 +96,13 @@ void writeImage(const fs::path& path, const Image& image, const ImageWriteOption
     ExrOptions exr;
     exr.half = options.bits <= 16;
     exr.compression = options.compression;
+    exr.zip_level = options.level;
     writeExr(path, image, exr);
     return;
   }
   const OiioPlugin& p = plugin();
   AtomicFile file(path);
-  std::string error = p.write(file.tempPath().string(), image, options.bits);
+  std::string error = p.write(file.tempPath().string(), image, options.bits, options.level);
   if (!error.empty()) throw runtimeError(fmt::format("cannot write {}: {}", path.string(), error));
   file.commit();
 }

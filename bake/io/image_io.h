@@ -18,6 +18,7 @@ Image readImage(const std::filesystem::path& path);
 struct ImageWriteOptions {
   int bits = 16;                    // EXR: 16 (half) or 32 (float); others: 8, 16 or 32 where the format allows
   std::string compression = "zip";  // EXR only
+  int level = -1;                   // zlib level 1..9 (EXR zip, PNG); -1: the library's default
 };
 
 // Writes by the extension of path (.exr, .png, .tif, .jpg, ...), atomically.

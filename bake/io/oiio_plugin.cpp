@@ -37,7 +37,7 @@ std::string readImage(const std::string& path, Image& out) {
   return in->close() ? "" : in->geterror();
 }
 
-std::string writeImage(const std::string& path, const Image& image, int bits) {
+std::string writeImage(const std::string& path, const Image& image, int bits, int level) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return OIIO::geterror();
   OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT;
@@ -46,6 +46,10 @@ std::string writeImage(const std::string& path, const Image& image, int bits) {
   spec.alpha_channel = -1;
   for (size_t c = 0; c < image.channels.size(); ++c) {
     if (image.channels[c] == "A") spec.alpha_channel = static_cast<int>(c);
+  }
+  if (level >= 0) {
+    spec.attribute("png:compressionLevel", level);
+    spec.attribute("compression", "zip:" + std::to_string(level));  // TIFF
   }
   if (!out->open(path, spec)) return out->geterror();
   if (!out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data())) return out->geterror();

@@ -13,14 +13,15 @@
 
 namespace dusk::io {
 
-inline constexpr int kOiioPluginAbi = 1;
+inline constexpr int kOiioPluginAbi = 2;
 
 struct OiioPlugin {
   int abi = kOiioPluginAbi;
   // Each returns an empty string on success, else the error message (without the file name).
   std::string (*read)(const std::string& path, Image& out);
   // bits: 8 or 16 (unsigned integers, values 0..1 clamped and rounded) or 32 (float, e.g. TIFF).
-  std::string (*write)(const std::string& path, const Image& image, int bits);
+  // level: zlib level for formats that deflate (PNG, TIFF with zip), -1 for the default.
+  std::string (*write)(const std::string& path, const Image& image, int bits, int level);
 };
 
 }  // namespace dusk::io
