@@ -104,7 +104,8 @@ render:
   view: ACES 1.0 - SDR Video    # or Un-tone-mapped
   exposure: 0.0                 # stops, previews only
   sun: {latitude: 35.0, declination: 12.0, intensity: 3.0, ambient: 0.35}
-  terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 4, material_scale: 24.0}
+  terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 2, grid: 32,
+            lod_distance: 300.0, material_scale: 24.0}
   sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0,
         clouds: clouds, cloud_height: 1500.0, cloud_scale: 6000.0, cloud_cover: 0.62,
         wind: {speed: 0.00002, period: 1800.0, spread: 25.0, direction: 30.0}}

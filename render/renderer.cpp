@@ -14,6 +14,7 @@
 #include "bake/io/exr_io.h"
 #include "render/gl/framebuffer.h"
 #include "render/gl/shader.h"
+#include "render/terrain_lod.h"
 
 namespace dusk::render {
 
@@ -101,16 +102,61 @@ const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string&
 
 }  // namespace
 
+// The LOD patch grid: (n + 1)² vertices with integer coordinates, indexed for n x n quads.
+struct PatchGrid {
+  const GlApi* gl = nullptr;
+  GLuint vao = 0, vertices = 0, indices = 0;
+  GLsizei count = 0;
+  void upload(const GlApi& api, int grid, int quads) {
+    gl = &api;
+    std::vector<glm::vec2> v;
+    for (int j = 0; j <= grid; ++j) {
+      for (int i = 0; i <= grid; ++i) v.emplace_back(static_cast<float>(i), static_cast<float>(j));
+    }
+    std::vector<uint32_t> idx;
+    const uint32_t row = static_cast<uint32_t>(grid + 1);
+    for (int j = 0; j < quads; ++j) {
+      for (int i = 0; i < quads; ++i) {
+        const uint32_t a = static_cast<uint32_t>(j) * row + static_cast<uint32_t>(i), b = a + row, c = a + 1, d = b + 1;
+        idx.insert(idx.end(), {a, b, c, c, b, d});  // split along (0,1)-(1,0), as terrain.vert assumes
+      }
+    }
+    gl->CreateVertexArrays(1, &vao);
+    gl->CreateBuffers(1, &vertices);
+    gl->NamedBufferData(vertices, static_cast<GLsizeiptr>(v.size() * sizeof(glm::vec2)), v.data(), GL_STATIC_DRAW);
+    gl->VertexArrayVertexBuffer(vao, 0, vertices, 0, sizeof(glm::vec2));
+    gl->VertexArrayAttribFormat(vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
+    gl->VertexArrayAttribBinding(vao, 0, 0);
+    gl->EnableVertexArrayAttrib(vao, 0);
+    gl->CreateBuffers(1, &indices);
+    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
+    gl->VertexArrayElementBuffer(vao, indices);
+    count = static_cast<GLsizei>(idx.size());
+  }
+  void draw() const {
+    gl->BindVertexArray(vao);
+    gl->DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  }
+  ~PatchGrid() {
+    if (!gl) return;
+    gl->DeleteVertexArrays(1, &vao);
+    GLuint b[] = {vertices, indices};
+    gl->DeleteBuffers(2, b);
+  }
+};
+
 struct Renderer::Gpu {
   std::unique_ptr<Program> sky, terrain;
   std::unique_ptr<Framebuffer> fb;
-  MeshGpu dome, ground;
-  GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0;
+  MeshGpu dome;
+  PatchGrid full, quadrant;
+  std::unique_ptr<TerrainLod> lod;
+  GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
   const GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
-    GLuint t[] = {gradient, stars, normals, albedo, detail, clouds};
-    gl->DeleteTextures(6, t);
+    GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights};
+    gl->DeleteTextures(7, t);
   }
 };
 
@@ -125,9 +171,15 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   // Dome: the baked geodesic sphere (its .drc).
   io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
   gpu_->dome.upload(gl, dome.mesh);
-  // Terrain grid from the heightmap.
+  // Terrain: the heightmap as an R32F texture, drawn through the quadtree LOD.
   bake::Heightmap height = bake::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
-  gpu_->ground.upload(gl, bake::terrainMesh(height, std::min(s.stride, std::max(1, std::min(height.width, height.height) - 1))));
+  gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->heights);
+  gl.TextureStorage2D(gpu_->heights, 1, GL_R32F, height.width, height.height);
+  gl.TextureSubImage2D(gpu_->heights, 0, 0, 0, height.width, height.height, GL_RED, GL_FLOAT, height.z.data());
+  const auto [lo_it, hi_it] = std::minmax_element(height.z.begin(), height.z.end());
+  gpu_->lod = std::make_unique<TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride, s.grid, s.lod_distance);
+  gpu_->full.upload(gl, s.grid, s.grid);
+  gpu_->quadrant.upload(gl, s.grid, s.grid / 2);
 
   gpu_->gradient = texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
                              GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
@@ -172,6 +224,9 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_shininess"), shine[0], shine[1], shine[2], shine[3]);
   gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("heightmap"), 6);
+  gl.ProgramUniform2f(tp, gpu_->terrain->uniform("map_size"), static_cast<float>(height.width), static_cast<float>(height.height));
+  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("texel_size"), height.texel_size);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("albedo"), 1);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("detail"), 2);
   const GLuint sp = gpu_->sky->id();
@@ -255,7 +310,18 @@ Image Renderer::render(int frame) {
   gl.BindTextureUnit(0, gpu_->normals);
   gl.BindTextureUnit(1, gpu_->albedo);
   gl.BindTextureUnit(2, gpu_->detail);
-  gpu_->ground.draw();
+  gl.BindTextureUnit(6, gpu_->heights);
+  const TerrainLod& lod = *gpu_->lod;
+  const std::vector<LodPatch> patches = lod.select(pose.position);
+  const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), morph = gpu_->terrain->uniform("morph");
+  size_t triangles = 0;
+  for (const LodPatch& p : patches) {
+    gl.ProgramUniform2f(tp, origin, static_cast<float>(p.x), static_cast<float>(p.z));
+    gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << p.level));
+    gl.ProgramUniform2f(tp, morph, static_cast<float>(lod.morphStart(p.level)), static_cast<float>(lod.morphEnd(p.level)));
+    (p.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
+    triangles += static_cast<size_t>(2 * p.quads * p.quads);
+  }
   gl.Finish();
   context_.check("frame");
 
@@ -273,6 +339,8 @@ Image Renderer::render(int frame) {
     img.pixels[p * 5 + 4] = d >= 1.0 ? 65504.0f : static_cast<float>(kNear * kFar / (kFar - d * (kFar - kNear)));
   }
   img.attributes["frame"] = frame;
+  img.attributes["terrain_patches"] = static_cast<int>(patches.size());
+  img.attributes["terrain_triangles"] = static_cast<int>(triangles);
   img.attributes["time_of_day"] = static_cast<float>(hours);
   img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
   img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);

@@ -3,8 +3,7 @@
 // as a grid, normal map, material layers) for one time of day and camera pose, into a float
 // framebuffer read back as scene-linear RGBA plus Z (distance along the view axis, metres).
 //
-// Not yet: geomorphing LOD (the terrain is one grid at `stride`), grass, water, camera
-// effects.
+// Not yet: grass, water, camera effects.
 #pragma once
 
 #include <filesystem>

@@ -66,6 +66,7 @@ namespace dusk::render {
   X(PFNGLBINDTEXTUREUNITPROC, BindTextureUnit)                                                      \
   X(PFNGLPROGRAMUNIFORM1IPROC, ProgramUniform1i)                                                    \
   X(PFNGLPROGRAMUNIFORM1FPROC, ProgramUniform1f)                                                    \
+  X(PFNGLPROGRAMUNIFORM2FPROC, ProgramUniform2f)                                                    \
   X(PFNGLPROGRAMUNIFORM3FPROC, ProgramUniform3f)                                                    \
   X(PFNGLPROGRAMUNIFORMMATRIX4FVPROC, ProgramUniformMatrix4fv)
 

@@ -70,7 +70,10 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   s.heightmap = assetOf(terrain, "heightmap", scene, {"island_heightmap", "heightmap_file"}, "island");
   s.normal_map = assetOf(terrain, "normal_map", scene, {"normal_map"}, "island_normals");
   s.materials = assetOf(terrain, "materials", scene, {"terrain_materials"}, "materials");
-  s.stride = static_cast<int>(terrain.integer("stride", 1, 64, 4));
+  s.stride = static_cast<int>(terrain.integer("stride", 1, 64, 2));
+  s.grid = static_cast<int>(terrain.integer("grid", 4, 256, 32));
+  if (s.grid % 4 != 0) throw terrain.error("grid", fmt::format("expected a multiple of 4 (patches split into quadrants), got {}", s.grid));
+  s.lod_distance = terrain.number("lod_distance", 1, 1e7, 300);
   s.material_scale = terrain.number("material_scale", 0.01, 1e5, 24);
   terrain.finish();
   ConfigMap sky = r.map("sky");

@@ -9,8 +9,8 @@
 //     view: ACES 1.0 - SDR Video
 //     exposure: 0.0                   # stops applied to the previews only
 //     sun: {latitude: 35, declination: 10, intensity: 3.0, ambient: 0.35}
-//     terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 4,
-//               material_scale: 24}
+//     terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 2,
+//               grid: 32, lod_distance: 300, material_scale: 24}
 //     sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300}
 //     camera:                         # at least 2 keyframes, by frame number
 //       - {frame: 0, position: [-900, 160, 900], look_at: [0, 20, 0], fov: 50}
@@ -43,7 +43,9 @@ struct RenderSettings {
   double exposure = 0;
   SunOrbit sun;
   std::string heightmap, normal_map, materials;
-  int stride = 4;
+  int stride = 2;             // heightmap texels per quad at the finest LOD level
+  int grid = 32;              // quads per LOD patch side
+  double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
   double material_scale = 24;
   std::string dome, gradient, stars;
   double sky_intensity = 1.0;

@@ -653,4 +653,42 @@ PY
   [[ -z $(find . -name 'times.*') ]] || fail "a failed render left frames behind"
 }
 
+# Terrain LOD: no cracks between patches of different levels (seen from above, through several
+# LOD transitions, every pixel is terrain: no sky shows through).
+case_render_lod() {
+  cat > lod_base.yaml <<'YAML'
+seed: 4
+bake:
+  sky_dome: {generator: icosphere, level: 2}
+  stars: {generator: star_field, size: 16, count: 10, equirect_width: 64, equirect_stars: 100}
+  sky: {generator: sky_gradient}
+  island: {generator: island_heightmap, size: 512, texel_size: 4.0, height: 250.0, radius: 1.4, falloff: 0.3}
+  island_normals: {generator: normal_map, heightmap: island}
+  materials: {generator: terrain_materials, size: 64}
+YAML
+  { cat lod_base.yaml; cat <<'YAML'
+render:
+  resolution: [240, 160]
+  frames: 1
+  time: {start: 12.0, end: 12.0}
+  output: top/top.####.exr
+  terrain: {stride: 1, grid: 8, lod_distance: 25.0}
+  sky: {}
+  camera:
+    - {frame: 0, position: [0.0, 380.0, 0.0], look_at: [0.0, 0.0, 1.0], fov: 60.0}
+    - {frame: 1, position: [0.0, 380.0, 0.0], look_at: [0.0, 0.0, 1.0], fov: 60.0}
+YAML
+  } > top.yaml
+  run 0 render top.yaml
+  oiiotool top/top.0000.exr --ch Z --printstats > stats.txt 2>&1 || fail "oiiotool cannot read the frame"
+  python3 - <<'PY' || fail "the sky shows through the terrain seen from above (a crack)"
+import re
+t = open("stats.txt").read()
+m = re.search(r"Stats Max:\s*([0-9.eE+-]+)", t)
+assert m and float(m.group(1)) < 60000, t
+PY
+  run 0 info top/top.0000.exr --json
+  json out.txt "a=d['parts'][0]['attributes']; assert int(a['dusk:terrain_patches']) > 20, a"
+}
+
 "case_$CASE"
