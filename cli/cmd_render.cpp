@@ -171,7 +171,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
   std::vector<bake::StoreEntry> entries;
   {
-    Progress progress(global.quiet ? ProgressMode::kOff : ProgressMode::kOff, order.size());
+    Progress progress(ProgressMode::kOff, order.size());  // the render progress line follows
     entries = bakeAll(store, scene, order, false, global.effectiveJobs(), progress);
   }
   render::AssetFiles files;
