@@ -33,6 +33,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--gl", o.gl, "GL backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   cmd->add_option("--shader-dir", o.shader_dir, "read the shaders from this directory instead of the built-in ones");
   cmd->add_flag("--resume", o.resume, "skip frames whose outputs exist and read completely");
+  cmd->add_option("--samples", o.samples, "renders per frame, averaged (sub-pixel jitter: anti-aliasing)")->check(CLI::Range(1, 256));
 }
 
 namespace {
@@ -204,7 +205,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     }
     progress.started(name);
     const auto t0 = std::chrono::steady_clock::now();
-    Image img = renderer.render(static_cast<int>(f));
+    Image img = renderer.render(static_cast<int>(f), options.samples);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rendered;
     writer.push({static_cast<int>(f), std::move(img)});

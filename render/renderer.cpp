@@ -262,7 +262,31 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
 
 Renderer::~Renderer() = default;
 
-Image Renderer::render(int frame) {
+namespace {
+
+// Element i of the Halton sequence in base b, in [0, 1).
+double halton(int i, int b) {
+  double f = 1, r = 0;
+  for (; i > 0; i /= b) {
+    f /= b;
+    r += f * (i % b);
+  }
+  return r;
+}
+
+// The projection moved by (dx, dy) pixels: NDC x += 2 dx / width, y += 2 dy / height.
+glm::dmat4 jittered(glm::dmat4 p, double dx, double dy, int width, int height) {
+  const double ox = 2.0 * dx / width, oy = 2.0 * dy / height;
+  for (int c = 0; c < 4; ++c) {
+    p[c][0] += ox * p[c][3];
+    p[c][1] += oy * p[c][3];
+  }
+  return p;
+}
+
+}  // namespace
+
+Image Renderer::render(int frame, int samples) {
   const GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
   const double hours = s.frames > 1 ? s.start_hours + (s.end_hours - s.start_hours) * frame / (s.frames - 1.0) : s.start_hours;
@@ -270,8 +294,13 @@ Image Renderer::render(int frame) {
   const CameraPose pose = CameraPath(s.camera).at(static_cast<double>(frame));
   const glm::dmat4 view = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
   const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
-  const glm::mat4 view_projection(proj * view);
-  const glm::mat4 rotation_projection(proj * glm::dmat4(glm::dmat3(view)));
+  std::vector<float> color, depth;
+  size_t triangles = 0, patch_count = 0;
+  for (int sample = 0; sample < std::max(samples, 1); ++sample) {
+  // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
+  const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
+  const glm::mat4 view_projection(p * view);
+  const glm::mat4 rotation_projection(p * glm::dmat4(glm::dmat3(view)));
 
   gpu_->fb->bind();
   gl.ClearColor(0, 0, 0, 1);
@@ -314,19 +343,30 @@ Image Renderer::render(int frame) {
   const TerrainLod& lod = *gpu_->lod;
   const std::vector<LodPatch> patches = lod.select(pose.position);
   const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), morph = gpu_->terrain->uniform("morph");
-  size_t triangles = 0;
-  for (const LodPatch& p : patches) {
-    gl.ProgramUniform2f(tp, origin, static_cast<float>(p.x), static_cast<float>(p.z));
-    gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << p.level));
-    gl.ProgramUniform2f(tp, morph, static_cast<float>(lod.morphStart(p.level)), static_cast<float>(lod.morphEnd(p.level)));
-    (p.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
-    triangles += static_cast<size_t>(2 * p.quads * p.quads);
+  triangles = 0;
+  patch_count = patches.size();
+  for (const LodPatch& lp : patches) {
+    gl.ProgramUniform2f(tp, origin, static_cast<float>(lp.x), static_cast<float>(lp.z));
+    gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
+    gl.ProgramUniform2f(tp, morph, static_cast<float>(lod.morphStart(lp.level)), static_cast<float>(lod.morphEnd(lp.level)));
+    (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
+    triangles += static_cast<size_t>(2 * lp.quads * lp.quads);
   }
   gl.Finish();
   context_.check("frame");
 
-  std::vector<float> color = gpu_->fb->readColor();
-  std::vector<float> depth = gpu_->fb->readDepth();
+  std::vector<float> c = gpu_->fb->readColor();
+  if (sample == 0) {
+    color = std::move(c);
+    depth = gpu_->fb->readDepth();
+  } else {
+    for (size_t i = 0; i < color.size(); ++i) color[i] += c[i];
+  }
+  }
+  if (samples > 1) {
+    for (float& v : color) v /= static_cast<float>(samples);
+  }
+
   Image img;
   img.width = s.width;
   img.height = s.height;
@@ -339,12 +379,13 @@ Image Renderer::render(int frame) {
     img.pixels[p * 5 + 4] = d >= 1.0 ? 65504.0f : static_cast<float>(kNear * kFar / (kFar - d * (kFar - kNear)));
   }
   img.attributes["frame"] = frame;
-  img.attributes["terrain_patches"] = static_cast<int>(patches.size());
+  img.attributes["terrain_patches"] = static_cast<int>(patch_count);
+  img.attributes["samples"] = std::max(samples, 1);
   img.attributes["terrain_triangles"] = static_cast<int>(triangles);
   img.attributes["time_of_day"] = static_cast<float>(hours);
   img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
   img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
-  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
+  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(windAt(s.wind, (hours - s.start_hours) * 3600.0).angle_deg);
   img.attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.

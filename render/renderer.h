@@ -26,8 +26,11 @@ class Renderer {
   Renderer(GlContext& context, const RenderSettings& settings, const AssetFiles& assets,
            const std::optional<std::filesystem::path>& shader_dir = {});
   ~Renderer();
-  // Frame i of the sequence: RGBA (A = 1) and Z, with the frame's metadata as attributes.
-  Image render(int frame);
+  // Frame i of the sequence: RGBA (A = 1) and Z, with the frame's metadata as attributes. With
+  // `samples` > 1 the colour is the mean of that many renders with sub-pixel jitter (Halton 2, 3
+  // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use); Z comes
+  // from the first, unjittered sample.
+  Image render(int frame, int samples = 1);
 
  private:
   struct Gpu;

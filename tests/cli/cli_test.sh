@@ -617,6 +617,13 @@ case_render() {
   truncate -s 100 renders/times.0001.exr
   run 0 render scene.yaml --resume --json
   json out.txt "assert d['frames']==1 and d['skipped']==2, d"
+  # --samples: jittered samples averaged; one sample is the plain render.
+  mkdir aa && (cd aa && "$DUSK" render ../scene.yaml --frames 0 --samples 4 -q && "$DUSK" render ../scene.yaml --frames 2 --samples 1 -q) || fail "--samples render failed"
+  cmp aa/renders/times.0002.exr renders/times.0002.exr || fail "--samples 1 is not the plain render"
+  run 3 diff aa/renders/times.0000.exr renders/times.0000.exr --json
+  json out.txt "r=d['results'][0]; assert 0 < r['fail_percent'] < 30, r['fail_percent']"
+  run 0 info aa/renders/times.0000.exr --json
+  json out.txt "assert d['parts'][0]['attributes']['dusk:samples']=='4'"
   run 0 render scene.yaml --frames 2 --resolution 64x36 --json
   json out.txt "assert d['frames']==1 and d['resolution']==[64,36], d"
   no_temp_files renders
