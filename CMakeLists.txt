@@ -5,8 +5,6 @@ option(DUSK_BUILD_TESTS "Build the unit, CLI and golden tests" ON)
 option(DUSK_BUILD_RENDER "Build the OpenGL renderer" ON)
 option(DUSK_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 option(DUSK_WERROR "Treat compiler warnings as errors" OFF)
-set(DUSK_GL_BACKEND "osmesa" CACHE STRING "Default GL backend: osmesa or egl")
-set_property(CACHE DUSK_GL_BACKEND PROPERTY STRINGS osmesa egl)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
