@@ -9,6 +9,7 @@
 #include "bake/core/error.h"
 #include "bake/io/exr_io.h"
 #include "bake/io/gltf.h"
+#include "bake/io/image_io.h"
 #ifdef DUSK_HAVE_RENDER
 #include "render/gl/context.h"
 #endif
@@ -32,12 +33,9 @@ enum class Kind { kExr, kDraco, kGlb, kUnknown };
 Kind sniff(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw runtimeError(fmt::format("cannot read {}: {}", path.string(), std::strerror(errno)));
+  if (io::isExrFile(path)) return Kind::kExr;
   char magic[5] = {};
   in.read(magic, 5);
-  if (in.gcount() >= 4 && static_cast<unsigned char>(magic[0]) == 0x76 && magic[1] == 0x2f &&
-      magic[2] == 0x31 && magic[3] == 0x01) {
-    return Kind::kExr;
-  }
   if (in.gcount() >= 5 && std::string_view(magic, 5) == "DRACO") return Kind::kDraco;
   if (in.gcount() >= 4 && std::string_view(magic, 4) == "glTF") return Kind::kGlb;
   return Kind::kUnknown;

@@ -30,43 +30,54 @@ namespace {
 
 constexpr double kNear = 0.5, kFar = 20000.0;
 
-struct MeshGpu {
+// An indexed triangle mesh on the GPU with one vertex attribute (location 0, `components`
+// floats per vertex): the dome's positions, the LOD patch grid's coordinates.
+struct GpuMesh {
   const GlApi* gl = nullptr;
-  GLuint vao = 0, positions = 0, uvs = 0, indices = 0;
+  GLuint vao = 0, vertices = 0, indices = 0;
   GLsizei count = 0;
-  void upload(const GlApi& api, const Mesh& m) {
+  void upload(const GlApi& api, const float* data, size_t floats, int components, const std::vector<uint32_t>& idx) {
     gl = &api;
     gl->CreateVertexArrays(1, &vao);
-    gl->CreateBuffers(1, &positions);
-    gl->NamedBufferData(positions, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)), m.positions.data(), GL_STATIC_DRAW);
-    gl->VertexArrayVertexBuffer(vao, 0, positions, 0, sizeof(glm::vec3));
-    gl->VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    gl->CreateBuffers(1, &vertices);
+    gl->NamedBufferData(vertices, static_cast<GLsizeiptr>(floats * sizeof(float)), data, GL_STATIC_DRAW);
+    gl->VertexArrayVertexBuffer(vao, 0, vertices, 0, static_cast<GLsizei>(components * sizeof(float)));
+    gl->VertexArrayAttribFormat(vao, 0, components, GL_FLOAT, GL_FALSE, 0);
     gl->VertexArrayAttribBinding(vao, 0, 0);
     gl->EnableVertexArrayAttrib(vao, 0);
-    if (!m.uvs.empty()) {
-      gl->CreateBuffers(1, &uvs);
-      gl->NamedBufferData(uvs, static_cast<GLsizeiptr>(m.uvs.size() * sizeof(glm::vec2)), m.uvs.data(), GL_STATIC_DRAW);
-      gl->VertexArrayVertexBuffer(vao, 2, uvs, 0, sizeof(glm::vec2));
-      gl->VertexArrayAttribFormat(vao, 2, 2, GL_FLOAT, GL_FALSE, 0);
-      gl->VertexArrayAttribBinding(vao, 2, 2);
-      gl->EnableVertexArrayAttrib(vao, 2);
-    }
     gl->CreateBuffers(1, &indices);
-    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
     gl->VertexArrayElementBuffer(vao, indices);
-    count = static_cast<GLsizei>(m.indices.size());
+    count = static_cast<GLsizei>(idx.size());
   }
   void draw() const {
     gl->BindVertexArray(vao);
     gl->DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
   }
-  ~MeshGpu() {
+  ~GpuMesh() {
     if (!gl) return;
     gl->DeleteVertexArrays(1, &vao);
-    GLuint buffers[] = {positions, uvs, indices};
-    gl->DeleteBuffers(3, buffers);
+    GLuint b[] = {vertices, indices};
+    gl->DeleteBuffers(2, b);
   }
 };
+
+// The LOD patch grid: (grid + 1)² vertices with integer coordinates, indexed for quads x quads.
+void uploadPatchGrid(GpuMesh& mesh, const GlApi& gl, int grid, int quads) {
+  std::vector<float> v;
+  for (int j = 0; j <= grid; ++j) {
+    for (int i = 0; i <= grid; ++i) v.insert(v.end(), {static_cast<float>(i), static_cast<float>(j)});
+  }
+  std::vector<uint32_t> idx;
+  const uint32_t row = static_cast<uint32_t>(grid + 1);
+  for (int j = 0; j < quads; ++j) {
+    for (int i = 0; i < quads; ++i) {
+      const uint32_t a = static_cast<uint32_t>(j) * row + static_cast<uint32_t>(i), b = a + row, c = a + 1, d = b + 1;
+      idx.insert(idx.end(), {a, b, c, c, b, d});  // split along (0,1)-(1,0), as terrain.vert assumes
+    }
+  }
+  mesh.upload(gl, v.data(), v.size(), 2, idx);
+}
 
 // RGBA float pixels of an image's channels `names` (missing ones: 0, alpha 1).
 std::vector<float> rgba(const Image& img, const std::vector<std::string>& names) {
@@ -102,55 +113,12 @@ const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string&
 
 }  // namespace
 
-// The LOD patch grid: (n + 1)² vertices with integer coordinates, indexed for n x n quads.
-struct PatchGrid {
-  const GlApi* gl = nullptr;
-  GLuint vao = 0, vertices = 0, indices = 0;
-  GLsizei count = 0;
-  void upload(const GlApi& api, int grid, int quads) {
-    gl = &api;
-    std::vector<glm::vec2> v;
-    for (int j = 0; j <= grid; ++j) {
-      for (int i = 0; i <= grid; ++i) v.emplace_back(static_cast<float>(i), static_cast<float>(j));
-    }
-    std::vector<uint32_t> idx;
-    const uint32_t row = static_cast<uint32_t>(grid + 1);
-    for (int j = 0; j < quads; ++j) {
-      for (int i = 0; i < quads; ++i) {
-        const uint32_t a = static_cast<uint32_t>(j) * row + static_cast<uint32_t>(i), b = a + row, c = a + 1, d = b + 1;
-        idx.insert(idx.end(), {a, b, c, c, b, d});  // split along (0,1)-(1,0), as terrain.vert assumes
-      }
-    }
-    gl->CreateVertexArrays(1, &vao);
-    gl->CreateBuffers(1, &vertices);
-    gl->NamedBufferData(vertices, static_cast<GLsizeiptr>(v.size() * sizeof(glm::vec2)), v.data(), GL_STATIC_DRAW);
-    gl->VertexArrayVertexBuffer(vao, 0, vertices, 0, sizeof(glm::vec2));
-    gl->VertexArrayAttribFormat(vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
-    gl->VertexArrayAttribBinding(vao, 0, 0);
-    gl->EnableVertexArrayAttrib(vao, 0);
-    gl->CreateBuffers(1, &indices);
-    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
-    gl->VertexArrayElementBuffer(vao, indices);
-    count = static_cast<GLsizei>(idx.size());
-  }
-  void draw() const {
-    gl->BindVertexArray(vao);
-    gl->DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-  }
-  ~PatchGrid() {
-    if (!gl) return;
-    gl->DeleteVertexArrays(1, &vao);
-    GLuint b[] = {vertices, indices};
-    gl->DeleteBuffers(2, b);
-  }
-};
-
 struct Renderer::Gpu {
   std::unique_ptr<Program> sky, terrain;
   std::unique_ptr<Framebuffer> fb;
-  MeshGpu dome;
-  PatchGrid full, quadrant;
+  GpuMesh dome, full, quadrant;
   std::unique_ptr<TerrainLod> lod;
+  std::unique_ptr<CameraPath> camera;
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
   const GlApi* gl = nullptr;
   ~Gpu() {
@@ -167,10 +135,11 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gpu_->sky = std::make_unique<Program>(context, "sky.vert", "sky.frag", shader_dir);
   gpu_->terrain = std::make_unique<Program>(context, "terrain.vert", "terrain.frag", shader_dir);
   gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, true);
+  gpu_->camera = std::make_unique<CameraPath>(s.camera);
 
   // Dome: the baked geodesic sphere (its .drc).
   io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
-  gpu_->dome.upload(gl, dome.mesh);
+  gpu_->dome.upload(gl, &dome.mesh.positions[0].x, dome.mesh.positions.size() * 3, 3, dome.mesh.indices);
   // Terrain: the heightmap as an R32F texture, drawn through the quadtree LOD.
   bake::Heightmap height = bake::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
   gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->heights);
@@ -178,8 +147,8 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.TextureSubImage2D(gpu_->heights, 0, 0, 0, height.width, height.height, GL_RED, GL_FLOAT, height.z.data());
   const auto [lo_it, hi_it] = std::minmax_element(height.z.begin(), height.z.end());
   gpu_->lod = std::make_unique<TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride, s.grid, s.lod_distance);
-  gpu_->full.upload(gl, s.grid, s.grid);
-  gpu_->quadrant.upload(gl, s.grid, s.grid / 2);
+  uploadPatchGrid(gpu_->full, gl, s.grid, s.grid);
+  uploadPatchGrid(gpu_->quadrant, gl, s.grid, s.grid / 2);
 
   gpu_->gradient = texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
                              GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
@@ -291,9 +260,11 @@ Image Renderer::render(int frame, int samples) {
   const RenderSettings& s = settings_;
   const double hours = s.frames > 1 ? s.start_hours + (s.end_hours - s.start_hours) * frame / (s.frames - 1.0) : s.start_hours;
   const Sun sun = sunAt(s.sun, std::fmod(hours, 24.0));
-  const CameraPose pose = CameraPath(s.camera).at(static_cast<double>(frame));
+  const CameraPose pose = gpu_->camera->at(static_cast<double>(frame));
   const glm::dmat4 view = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
   const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
+  const double seconds = (hours - s.start_hours) * 3600.0;
+  const WindState wind = windAt(s.wind, seconds);
   std::vector<float> color, depth;
   size_t triangles = 0, patch_count = 0;
   for (int sample = 0; sample < std::max(samples, 1); ++sample) {
@@ -317,8 +288,6 @@ Image Renderer::render(int frame, int samples) {
   gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("ambient"), amb.x, amb.y, amb.z);
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("camera_position"), cam.x, cam.y, cam.z);
-  const double seconds = (hours - s.start_hours) * 3600.0;
-  const WindState wind = windAt(s.wind, seconds);
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
                       static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
   gl.BindTextureUnit(3, gpu_->gradient);
@@ -385,7 +354,7 @@ Image Renderer::render(int frame, int samples) {
   img.attributes["time_of_day"] = static_cast<float>(hours);
   img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
   img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
-  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(windAt(s.wind, (hours - s.start_hours) * 3600.0).angle_deg);
+  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
   img.attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.

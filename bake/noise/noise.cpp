@@ -80,6 +80,22 @@ inline void forCells(float x0, float step, int count, int period, OnCell on_cell
   }
 }
 
+// A row of gradient noise: on each lattice line x = a the y(/z)-interpolated corner terms are
+// slope * (x - a) + offset; line(a, slope, offset) computes them, shared by neighbouring cells.
+template <typename Line>
+inline void addGradientRow(float x0, float step, int count, int period, Line line, float* out, float weight) {
+  float s0 = 0, o0 = 0, s1 = 0, o1 = 0;
+  forCells(x0, step, count, period, [&](int a, int b, bool next) {
+    if (next) {
+      s0 = s1;
+      o0 = o1;
+    } else {
+      line(a, s0, o0);
+    }
+    line(b, s1, o1);
+  }, [&](int k, float t) { out[k] += weight * lerp(s0 * t + o0, s1 * (t - 1.0f) + o1, fade(t)); });
+}
+
 constexpr float kGrad2[8][2] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 constexpr float kGrad3[12][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1},
                                  {1, 0, -1}, {-1, 0, -1}, {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}};
@@ -200,23 +216,13 @@ void PerlinNoise2::addRow(float x0, float step, float y, int count, float* out, 
   const float v = fade(cy.t), ty = cy.t;
   const uint8_t* g0 = &gradients_[static_cast<size_t>(cy.i0) * px_];
   const uint8_t* g1 = &gradients_[static_cast<size_t>(cy.i1) * px_];
-  // On a lattice line x = a the y-interpolated corner terms are slope * (x - a) + offset.
   auto line = [&](int a, float& slope, float& offset) {
     const float* ga = kGrad2[g0[a]];
     const float* gb = kGrad2[g1[a]];
     slope = lerp(ga[0], gb[0], v);
     offset = lerp(ga[1] * ty, gb[1] * (ty - 1.0f), v);
   };
-  float s0 = 0, o0 = 0, s1 = 0, o1 = 0;
-  forCells(x0, step, count, px_, [&](int a, int b, bool next) {
-    if (next) {
-      s0 = s1;
-      o0 = o1;
-    } else {
-      line(a, s0, o0);
-    }
-    line(b, s1, o1);
-  }, [&](int k, float t) { out[k] += weight * lerp(s0 * t + o0, s1 * (t - 1.0f) + o1, fade(t)); });
+  addGradientRow(x0, step, count, px_, line, out, weight);
 }
 
 void PerlinNoise3::addRow(float x0, float step, float y, float z, int count, float* out, float weight) const {
@@ -235,16 +241,7 @@ void PerlinNoise3::addRow(float x0, float step, float y, float z, int count, flo
     offset = lerp(lerp(p00[1] * ty + p00[2] * tz, p10[1] * (ty - 1.0f) + p10[2] * tz, v),
                   lerp(p01[1] * ty + p01[2] * (tz - 1.0f), p11[1] * (ty - 1.0f) + p11[2] * (tz - 1.0f), v), w);
   };
-  float s0 = 0, o0 = 0, s1 = 0, o1 = 0;
-  forCells(x0, step, count, px_, [&](int a, int b, bool next) {
-    if (next) {
-      s0 = s1;
-      o0 = o1;
-    } else {
-      line(a, s0, o0);
-    }
-    line(b, s1, o1);
-  }, [&](int k, float t) { out[k] += weight * lerp(s0 * t + o0, s1 * (t - 1.0f) + o1, fade(t)); });
+  addGradientRow(x0, step, count, px_, line, out, weight);
 }
 
 WorleyNoise2::WorleyNoise2(uint64_t seed, int px, int py)
