@@ -19,6 +19,7 @@ target_link_libraries(dusk_core
 
 # dusk_bake: generators, file formats and the asset store.
 add_library(dusk_bake STATIC
+  astro/spa.cpp
   gen/registry.cpp
   noise/noise.cpp
   gen/cloud_volume.cpp

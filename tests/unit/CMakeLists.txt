@@ -12,6 +12,7 @@ add_executable(dusk_unit_tests
   test_materials.cpp
   test_noise.cpp
   test_scene.cpp
+  test_spa.cpp
   test_star_field.cpp
   test_terrain.cpp
   test_support.cpp)
