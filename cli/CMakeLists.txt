@@ -1,4 +1,4 @@
-add_executable(dusk main.cpp cmd_bake.cpp cmd_diff.cpp cmd_info.cpp cmd_schema.cpp format.cpp)
+add_executable(dusk main.cpp cmd_bake.cpp cmd_diff.cpp cmd_info.cpp cmd_schema.cpp cmd_sun.cpp format.cpp)
 target_link_libraries(dusk PRIVATE dusk_bake CLI11::CLI11 Threads::Threads dusk_warnings)
 if(DUSK_BUILD_RENDER)
   target_sources(dusk PRIVATE cmd_render.cpp)

@@ -79,6 +79,16 @@ struct DiffOptions {
 void addDiffCommand(CLI::App& app, DiffOptions& options);
 int runDiff(const GlobalOptions& global, DiffOptions& options);
 
+struct SunOptions {
+  double latitude = 0, longitude = 0, elevation = 0;
+  std::string date, time = "12:00:00", tz = "+00:00";
+  double pressure = 1013.25, temperature = 12;
+  std::optional<double> delta_t;
+};
+
+void addSunCommand(CLI::App& app, SunOptions& options);
+int runSun(const GlobalOptions& global, const SunOptions& options);
+
 struct SchemaOptions {
   bool markdown = false;
 };

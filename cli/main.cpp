@@ -76,6 +76,8 @@ int run(int argc, char** argv) {
 #endif
   DiffOptions diff;
   addDiffCommand(app, diff);
+  SunOptions sun;
+  addSunCommand(app, sun);
   SchemaOptions schema;
   addSchemaCommand(app, schema);
 
@@ -104,6 +106,7 @@ int run(int argc, char** argv) {
 #ifdef DUSK_HAVE_RENDER
   if (app.got_subcommand("render")) return runRender(global, render);
 #endif
+  if (app.got_subcommand("sun")) return runSun(global, sun);
   if (app.got_subcommand("schema")) return runSchema(global, schema);
   return static_cast<int>(ExitCode::kUsage);
 }

@@ -290,4 +290,38 @@ DayEvent solarCrossing(double jd0, double delta_t, const Observer& o, double h0)
   return ev;
 }
 
+namespace {
+
+// Local hours of an event at UT day jd0 + fraction when it falls on the local date, else nullopt.
+std::optional<double> onLocalDate(const LocalDate& date, double jd0, std::optional<double> fraction) {
+  if (!fraction) return std::nullopt;
+  const double local_jd = jd0 + *fraction + date.utc_offset_hours / 24.0;
+  const double midnight = julianDay(date.year, date.month, date.day);  // local midnight, as a JD number
+  const double hours = (local_jd - midnight) * 24.0;
+  if (hours < 0.0 || hours >= 24.0) return std::nullopt;
+  return hours;
+}
+
+template <typename F>
+std::optional<double> firstOnLocalDate(const LocalDate& date, F fractionOfUtDay) {
+  const double jd0 = julianDay(date.year, date.month, date.day);
+  for (int k : {0, -1, 1}) {
+    if (auto h = onLocalDate(date, jd0 + k, fractionOfUtDay(jd0 + k))) return h;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> localCrossing(const LocalDate& date, double delta_t, const Observer& o, double elevation_deg, Crossing which) {
+  return firstOnLocalDate(date, [&](double jd0) {
+    const DayEvent ev = solarCrossing(jd0, delta_t, o, elevation_deg);
+    return which == Crossing::kRising ? ev.rising : ev.setting;
+  });
+}
+
+std::optional<double> localTransit(const LocalDate& date, double delta_t, const Observer& o) {
+  return firstOnLocalDate(date, [&](double jd0) { return std::optional<double>(solarTransit(jd0, delta_t, o)); });
+}
+
 }  // namespace dusk::astro

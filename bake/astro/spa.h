@@ -75,3 +75,19 @@ DayEvent solarCrossing(double jd_day_0ut, double delta_t_seconds, const Observer
 double sunriseElevation(const Observer& observer);
 
 }  // namespace dusk::astro
+
+namespace dusk::astro {
+
+// The events of one *local* calendar date at a UTC offset, in local hours (0..24): of the
+// crossings computed for the UT days around it, the one that falls on that local date. (The
+// report's tester reports the crossing of the UT day instead, which for a western observer's
+// evening can be the previous evening's.) nullopt: no such event on that date.
+struct LocalDate {
+  int year = 2000, month = 1, day = 1;
+  double utc_offset_hours = 0;  // local = UTC + offset
+};
+enum class Crossing { kRising, kSetting };
+std::optional<double> localCrossing(const LocalDate& date, double delta_t, const Observer& o, double elevation_deg, Crossing which);
+std::optional<double> localTransit(const LocalDate& date, double delta_t, const Observer& o);
+
+}  // namespace dusk::astro

@@ -151,3 +151,37 @@ TEST(Spa, DeltaTEspenakMeeus) {
 
 }  // namespace
 }  // namespace dusk::astro
+
+namespace dusk::astro {
+namespace {
+
+TEST(Spa, LocalDateEventsFallOnThatDate) {
+  const Observer o = reportObserver();
+  const LocalDate date{2003, 10, 17, -7.0};
+  auto rise = localCrossing(date, 67.0, o, sunriseElevation(o), Crossing::kRising);
+  auto set = localCrossing(date, 67.0, o, sunriseElevation(o), Crossing::kSetting);
+  auto noon = localTransit(date, 67.0, o);
+  ASSERT_TRUE(rise && set && noon);
+  EXPECT_NEAR(*rise * 3600.0, 6 * 3600 + 12 * 60 + 43.5, 0.5);  // the UT day holds this one
+  // The evening of the 17th local is 00:xx UT on the 18th: a little earlier than the tester's
+  // 17:20:19, which is the evening of the 16th. Checked against the position itself.
+  EXPECT_LT(*set, 17.0 + 20.0 / 60.0);
+  EXPECT_GT(*set, 17.0 + 17.0 / 60.0);
+  const double midnight = julianDay(2003, 10, 17.0);
+  const SolarPosition at_set = solarPosition(midnight + (*set + 7.0) / 24.0, 67.0, o);
+  EXPECT_NEAR(at_set.elevation_geometric_deg, sunriseElevation(o), 0.02);
+  EXPECT_NEAR(*noon, 11.0 + 46.0 / 60.0, 2.0 / 60.0);
+  // East of Greenwich far enough that the morning falls on the previous UT day.
+  Observer tokyo;
+  tokyo.latitude_deg = 35.68;
+  tokyo.longitude_deg = 139.77;
+  const LocalDate jst{2026, 6, 21, 9.0};
+  auto r = localCrossing(jst, 69.0, tokyo, sunriseElevation(tokyo), Crossing::kRising);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(*r, 4.0 + 25.0 / 60.0, 3.0 / 60.0);  // about 04:25 JST at the June solstice
+  const SolarPosition at_rise = solarPosition(julianDay(2026, 6, 21.0) + (*r - 9.0) / 24.0, 69.0, tokyo);
+  EXPECT_NEAR(at_rise.elevation_geometric_deg, sunriseElevation(tokyo), 0.02);
+}
+
+}  // namespace
+}  // namespace dusk::astro
