@@ -158,10 +158,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   }
   std::vector<long> frames;
   if (options.frames.empty()) {
-    for (int f = 0; f < s.frames; ++f) frames.push_back(f);
+    for (int f = 0; f < s.timeline.frames(); ++f) frames.push_back(f);
   } else {
     frames = parseFrameRange(options.frames, "--frames");
-    if (frames.back() >= s.frames) throw usageError(fmt::format("--frames {}: the sequence has frames 0-{}", options.frames, s.frames - 1));
+    if (frames.back() >= s.timeline.frames()) throw usageError(fmt::format("--frames {}: the sequence has frames 0-{}", options.frames, s.timeline.frames() - 1));
   }
   if (s.preview) render::Preview check(s.view);  // a bad view is a usage error before any work
 

@@ -258,12 +258,12 @@ glm::dmat4 jittered(glm::dmat4 p, double dx, double dy, int width, int height) {
 Image Renderer::render(int frame, int samples) {
   const GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
-  const double hours = s.frames > 1 ? s.start_hours + (s.end_hours - s.start_hours) * frame / (s.frames - 1.0) : s.start_hours;
-  const Sun sun = sunAt(s.sun, std::fmod(hours, 24.0));
+  const TimeOfDay time = s.timeline.at(frame);
+  const Sun sun = sunAt(s.sun, time);
   const CameraPose pose = gpu_->camera->at(static_cast<double>(frame));
   const glm::dmat4 view = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
   const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
-  const double seconds = (hours - s.start_hours) * 3600.0;
+  const double seconds = time.seconds;
   const WindState wind = windAt(s.wind, seconds);
   std::vector<float> color, depth;
   size_t triangles = 0, patch_count = 0;
@@ -351,7 +351,13 @@ Image Renderer::render(int frame, int samples) {
   img.attributes["terrain_patches"] = static_cast<int>(patch_count);
   img.attributes["samples"] = std::max(samples, 1);
   img.attributes["terrain_triangles"] = static_cast<int>(triangles);
-  img.attributes["time_of_day"] = static_cast<float>(hours);
+  if (time.utc_seconds) {
+    img.attributes["utc"] = formatUtc(*time.utc_seconds);
+    // Local mean solar time at the observer's longitude.
+    img.attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
+  } else {
+    img.attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours, 24.0));
+  }
   img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
   img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
   if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(wind.angle_deg);

@@ -67,9 +67,11 @@ TimeOfDay Timeline::at(int frame) const {
     const int64_t s = *utc_start_ + static_cast<int64_t>(std::llround(frame * step_));
     out.utc_seconds = s;
     out.hours = static_cast<double>(((s % 86400) + 86400) % 86400) / 3600.0;
+    out.seconds = static_cast<double>(s - *utc_start_);
     return out;
   }
   out.hours = frames_ == 1 ? start_ : start_ + (end_ - start_) * frame / static_cast<double>(frames_ - 1);
+  out.seconds = (out.hours - start_) * 3600.0;
   return out;
 }
 

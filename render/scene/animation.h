@@ -27,8 +27,9 @@
 namespace dusk::render {
 
 struct TimeOfDay {
-  double hours = 12.0;                 // local solar hours, 0..24
+  double hours = 12.0;                 // day mode: local solar hours (may pass 24); UTC mode: UTC hours
   std::optional<int64_t> utc_seconds;  // UTC mode: seconds since 1970-01-01T00:00:00Z
+  double seconds = 0;                  // since the first frame (the clock of wind and clouds)
 };
 
 class Timeline {

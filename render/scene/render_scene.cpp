@@ -49,21 +49,69 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   if (res[0] != std::floor(res[0]) || res[1] != std::floor(res[1])) throw r.error("resolution", "expected whole pixels");
   s.width = static_cast<int>(res[0]);
   s.height = static_cast<int>(res[1]);
-  s.frames = static_cast<int>(r.integer("frames", 1, 100000, 48));
-  if (auto t = r.optionalMap("time")) {
-    s.start_hours = t->number("start", 0, 24, 5.5);
-    s.end_hours = t->number("end", 0, 48, 21.0);
-    t->finish();
+  bool utc = false;
+  {
+    const std::optional<ConfigMap> t = r.optionalMap("time");
+    if (t && t->has("utc_start")) {
+      utc = true;
+      for (const char* key : {"start", "end"}) {
+        if (t->has(key)) throw t->error(key, "a UTC timeline takes utc_start, utc_end and step; start and end are local solar hours");
+      }
+      const std::string start = t->string("utc_start"), end = t->string("utc_end");
+      const double step = t->number("step", 0.001, 1e9);
+      constexpr const char* kIso = "an ISO 8601 UTC time like 2026-06-21T04:00:00Z";
+      if (!parseUtc(start)) throw t->error("utc_start", fmt::format("\"{}\" is not {}", start, kIso));
+      const auto b = parseUtc(end);
+      if (!b) throw t->error("utc_end", fmt::format("\"{}\" is not {}", end, kIso));
+      if (*b < *parseUtc(start)) throw t->error("utc_end", fmt::format("{} is before utc_start {}", end, start));
+      if (static_cast<double>(*b - *parseUtc(start)) / step >= 100000) throw t->error("step", "more than 100000 frames");
+      s.timeline = Timeline::utc(start, end, step, "time");
+      if (r.has("frames") && r.integer("frames", 1, 100000) != s.timeline.frames()) {
+        throw r.error("frames", fmt::format("the UTC timeline has {} frames (utc_start to utc_end every {} s); remove frames or make it {}",
+                                            s.timeline.frames(), step, s.timeline.frames()));
+      }
+    } else {
+      const int frames = static_cast<int>(r.integer("frames", 1, 100000, 48));
+      double start = 5.5, end = 21.0;
+      if (t) {
+        start = t->number("start", 0, 24, start);
+        end = t->number("end", 0, 48, end);
+      }
+      s.timeline = Timeline::day(start, end, frames);
+    }
+    if (t) t->finish();
   }
   s.output = pattern(r, "output", std::string("renders/island.####.exr"));
   if (r.has("preview")) s.preview = pattern(r, "preview", std::nullopt);
   s.view = r.string("view", "ACES 1.0 - SDR Video");
   s.exposure = r.number("exposure", -20, 20, 0.0);
+  s.sun.model = utc ? SunSettings::Model::kSpa : SunSettings::Model::kOrbit;
   if (auto sun = r.optionalMap("sun")) {
-    s.sun.latitude_deg = sun->number("latitude", -90, 90, s.sun.latitude_deg);
-    s.sun.declination_deg = sun->number("declination", -23.44, 23.44, s.sun.declination_deg);
-    s.sun.intensity = sun->number("intensity", 0, 1e6, s.sun.intensity);
-    s.sun.ambient = sun->number("ambient", 0, 1e6, s.sun.ambient);
+    if (sun->has("model")) {
+      const bool spa = sun->choice("model", {"orbit", "spa"}) == "spa";
+      if (spa && !utc) throw sun->error("model", "the spa model needs a UTC timeline: time: {utc_start: ..., utc_end: ..., step: ...}");
+      if (!spa && utc) throw sun->error("model", "a UTC timeline uses the real sun: model spa (orbit takes local solar hours, time: {start, end})");
+    }
+    if (utc) {
+      for (const char* key : {"declination"}) {
+        if (sun->has(key)) throw sun->error(key, "only for model orbit; the spa sun's declination follows from the date");
+      }
+      astro::Observer& o = s.sun.observer;
+      o.latitude_deg = sun->number("latitude", -90, 90, 35.0);
+      o.longitude_deg = sun->number("longitude", -180, 180, 0.0);
+      o.elevation_m = sun->number("elevation", -6500000, 1e7, 0.0);
+      o.pressure_mbar = sun->number("pressure", 0, 5000, o.pressure_mbar);
+      o.temperature_c = sun->number("temperature", -272.99, 6000, o.temperature_c);
+      if (sun->has("delta_t")) s.sun.delta_t = sun->number("delta_t", -8000, 8000);
+    } else {
+      for (const char* key : {"longitude", "elevation", "pressure", "temperature", "delta_t"}) {
+        if (sun->has(key)) throw sun->error(key, "only for model spa, with a UTC timeline");
+      }
+      s.sun.orbit.latitude_deg = sun->number("latitude", -90, 90, s.sun.orbit.latitude_deg);
+      s.sun.orbit.declination_deg = sun->number("declination", -23.44, 23.44, s.sun.orbit.declination_deg);
+    }
+    s.sun.light.intensity = sun->number("intensity", 0, 1e6, s.sun.light.intensity);
+    s.sun.light.ambient = sun->number("ambient", 0, 1e6, s.sun.light.ambient);
     sun->finish();
   }
   ConfigMap terrain = r.map("terrain");

@@ -3,12 +3,16 @@
 //   render:
 //     resolution: [960, 540]          # pixels
 //     frames: 48
-//     time: {start: 5.5, end: 21.0}   # local solar hours of the first and last frame
+//     time: {start: 5.5, end: 21.0}   # local solar hours of the first and last frame, or
+//     time: {utc_start: 2026-06-21T04:00:00Z, utc_end: 2026-06-21T20:00:00Z, step: 1200}
+//                                     # UTC instants every `step` seconds (frames follow)
 //     output: renders/island.####.exr # '#' run or %04d: the frame number
 //     preview: renders/island.####.png  # optional, through OpenColorIO (view below)
 //     view: ACES 1.0 - SDR Video
 //     exposure: 0.0                   # stops applied to the previews only
-//     sun: {latitude: 35, declination: 10, intensity: 3.0, ambient: 0.35}
+//     sun: {latitude: 35, declination: 10, intensity: 3.0, ambient: 0.35}   # orbit model, or
+//     sun: {model: spa, latitude: 35, longitude: 24.5, elevation: 0, pressure: 1013.25,
+//           temperature: 12, delta_t: 69.2}  # the real sun (NREL SPA) for a UTC timeline
 //     terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 2,
 //               grid: 32, lod_distance: 300, material_scale: 24}
 //     sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300}
@@ -35,13 +39,12 @@ namespace dusk::render {
 
 struct RenderSettings {
   int width = 960, height = 540;
-  int frames = 48;
-  double start_hours = 5.5, end_hours = 21.0;
+  Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;
   std::optional<FramePattern> preview;
   std::string view;
   double exposure = 0;
-  SunOrbit sun;
+  SunSettings sun;
   std::string heightmap, normal_map, materials;
   int stride = 2;             // heightmap texels per quad at the finest LOD level
   int grid = 32;              // quads per LOD patch side

@@ -7,6 +7,7 @@
 
 #include "bake/core/error.h"
 #include "render/scene/animation.h"
+#include "render/sun.h"
 
 namespace dusk::render {
 namespace {
@@ -26,11 +27,39 @@ TEST(Timeline, UtcModeStepsInstants) {
   EXPECT_EQ(t.frames(), 7);
   EXPECT_EQ(formatUtc(*t.at(6).utc_seconds), "2026-06-21T04:30:00Z");
   EXPECT_DOUBLE_EQ(t.at(1).hours, 3.0 + 40.0 / 60.0);
+  EXPECT_DOUBLE_EQ(t.at(3).seconds, 1800.0);
+  EXPECT_DOUBLE_EQ(Timeline::day(6.0, 8.0, 5).at(2).seconds, 3600.0);
   EXPECT_EQ(*parseUtc("1970-01-02T00:00:00Z"), 86400);
   EXPECT_FALSE(parseUtc("2026-02-30T00:00:00Z"));
   EXPECT_FALSE(parseUtc("2026-06-21 03:30"));
   EXPECT_THROW(Timeline::utc("2026-06-21T05:00:00Z", "2026-06-21T04:00:00Z", 60, "timeline"), Error);
   EXPECT_THROW(Timeline::utc("2026-06-21T03:00:00Z", "2026-06-21T04:00:00Z", 0, "timeline"), Error);
+}
+
+TEST(Sun, SpaModeIsTheSolarPosition) {
+  // The SPA report's example instant; the renderer's sun is that position, lit by elevation.
+  SunSettings s;
+  s.model = SunSettings::Model::kSpa;
+  s.observer.latitude_deg = 39.742476;
+  s.observer.longitude_deg = -105.1786;
+  s.observer.elevation_m = 1830.14;
+  s.observer.pressure_mbar = 820;
+  s.observer.temperature_c = 11;
+  s.delta_t = 67.0;
+  TimeOfDay t;
+  t.utc_seconds = *parseUtc("2003-10-17T19:30:30Z");
+  const Sun sun = sunAt(s, t);
+  EXPECT_NEAR(sun.elevation_deg, 39.888378, 1e-5);
+  EXPECT_NEAR(sun.azimuth_deg, 194.340241, 1e-5);
+  // Azimuth 194° (south-south-west): north = -Z, east = +X, so +Z and a little -X.
+  EXPECT_GT(sun.direction.z, 0.0);
+  EXPECT_LT(sun.direction.x, 0.0);
+  EXPECT_NEAR(glm::length(sun.direction), 1.0, 1e-12);
+  EXPECT_THROW(sunAt(s, TimeOfDay{}), std::logic_error);
+  // Low sun: warmer (less blue) than a high one; night: no direct light.
+  const Sun low = sunFromAngles(3.0, 90.0, s.light), high = sunFromAngles(60.0, 90.0, s.light), night = sunFromAngles(-10.0, 0.0, s.light);
+  EXPECT_LT(low.color.b / low.color.r, high.color.b / high.color.r);
+  EXPECT_EQ(night.color, glm::dvec3(0.0));
 }
 
 TEST(CameraPath, InterpolatesThroughKeyframes) {
