@@ -85,7 +85,7 @@ case_usage_errors() {
   run 2
   contains err.txt "A subcommand is required"
   run 2 bkae
-  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, render, diff, schema'
+  contains err.txt 'unknown command "bkae" (did you mean "bake"?); commands: bake, info, render, diff, sun, schema'
   run 2 --cache x bogus
   contains err.txt 'unknown command "bogus"'
   run 2 bake --no-such-flag
