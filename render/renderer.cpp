@@ -311,13 +311,15 @@ Image Renderer::render(int frame, int samples) {
   gl.BindTextureUnit(6, gpu_->heights);
   const TerrainLod& lod = *gpu_->lod;
   const std::vector<LodPatch> patches = lod.select(pose.position);
-  const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), morph = gpu_->terrain->uniform("morph");
+  const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), level = gpu_->terrain->uniform("level");
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("top_level"), lod.levels() - 1);
+  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("lod_distance"), static_cast<float>(lod.range(0)));
   triangles = 0;
   patch_count = patches.size();
   for (const LodPatch& lp : patches) {
     gl.ProgramUniform2f(tp, origin, static_cast<float>(lp.x), static_cast<float>(lp.z));
     gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
-    gl.ProgramUniform2f(tp, morph, static_cast<float>(lod.morphStart(lp.level)), static_cast<float>(lod.morphEnd(lp.level)));
+    gl.ProgramUniform1i(tp, level, lp.level);
     (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
     triangles += static_cast<size_t>(2 * lp.quads * lp.quads);
   }

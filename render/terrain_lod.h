@@ -6,9 +6,12 @@
 // Selection: a node is refined while its box (the whole terrain's height range) intersects the
 // sphere of radius range(L - 1) around the camera; range(L) = lod_distance · 2^L metres. Where a
 // node is refined only in part, the children that stay coarse are drawn as quadrants of the
-// parent's grid. Vertices at level L morph toward level L + 1 between 0.7 · range(L) and
-// range(L): their height blends to the coarser mesh's height at that point, so no vertex pops
-// and a patch meets its coarser neighbour exactly (no cracks).
+// parent's grid. The vertex shader (shaders/terrain.vert) geomorphs every vertex by its own
+// distance d: in the band of level m (range(m - 1) < d <= range(m); m from the patch's level up
+// to one above it) the height blends from the level-m mesh's to the level-(m + 1) mesh's between
+// 0.7 · range(m) and range(m). A vertex's height is thus the same in a patch and in its
+// children, so a split or merge does not pop, and on a patch border the finer side is fully
+// morphed to its coarser neighbour's mesh (no cracks).
 #pragma once
 
 #include <vector>
@@ -31,9 +34,6 @@ class TerrainLod {
   int grid() const { return grid_; }
   int stride() const { return stride_; }
   double range(int level) const;
-  // The morph start and end distance of a level (metres).
-  double morphStart(int level) const { return 0.7 * range(level); }
-  double morphEnd(int level) const { return range(level); }
   std::vector<LodPatch> select(const glm::dvec3& camera) const;
 
  private:

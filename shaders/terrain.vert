@@ -1,13 +1,21 @@
 #version 450 core
 // A terrain patch of the quadtree LOD (render/terrain_lod.h): a grid of quads over the heightmap,
-// heights fetched here, geomorphed along y toward the next coarser level with the distance.
+// heights fetched here, geomorphed along y with the distance d from the camera.
+//
+// The height of a vertex depends on its position and d only, never on the level of the patch
+// that draws it: d falls in the band of level m (range(m - 1) < d <= range(m), at least the
+// patch's level), and the height blends from the level-m mesh's height there to the level-(m+1)
+// mesh's over the band's last 30%. So when a patch is replaced by its four children (or they by
+// it), the shared vertices keep their heights and the new ones start on the old surface: no pop.
 layout(location = 0) in vec2 grid;  // vertex coordinates in the patch, in quads
 uniform sampler2D heightmap;         // metres, one texel per sample
 uniform vec2 map_size;               // texels
 uniform float texel_size;            // metres
 uniform vec2 patch_origin;           // texels
 uniform float quad_texels;           // texels per quad at this patch's level
-uniform vec2 morph;                  // morph start and end distance of this level (metres)
+uniform int level;                   // this patch's level
+uniform int top_level;               // the coarsest level
+uniform float lod_distance;          // range(m) = lod_distance · 2^m metres
 uniform vec3 camera_position;
 uniform mat4 view_projection;
 out vec3 world;
@@ -15,20 +23,31 @@ out vec2 map_uv;
 
 float heightAt(vec2 t) { return texelFetch(heightmap, clamp(ivec2(t), ivec2(0), ivec2(map_size) - 1), 0).r; }
 
+// The height of the mesh with quads of s texels at texel position t: the heightmap at the cell's
+// corners over its two triangles (split (0,1)-(1,0), as the index buffer).
+float meshHeight(vec2 t, float s) {
+  vec2 c = floor(t / s) * s;
+  vec2 f = (t - c) / s;
+  float h00 = heightAt(c), h10 = heightAt(c + vec2(s, 0.0)), h01 = heightAt(c + vec2(0.0, s)), h11 = heightAt(c + vec2(s));
+  if (f.x + f.y <= 1.0) return h00 + f.x * (h10 - h00) + f.y * (h01 - h00);
+  return h11 + (1.0 - f.x) * (h01 - h11) + (1.0 - f.y) * (h10 - h11);
+}
+
 void main() {
   vec2 t = min(patch_origin + grid * quad_texels, map_size - 1.0);
   float h = heightAt(t);
   vec3 w = vec3((t.x - 0.5 * (map_size.x - 1.0)) * texel_size, h, (t.y - 0.5 * (map_size.y - 1.0)) * texel_size);
-  float k = clamp((distance(camera_position, w) - morph.x) / (morph.y - morph.x), 0.0, 1.0);
-  // Odd vertices lie on an edge or on the anti-diagonal of the coarser grid's quad: there its
-  // height is the mean of that edge's ends (triangles split as (0,1)-(1,0), as the index buffer).
-  vec2 odd = mod(grid, 2.0);
-  float q = quad_texels;
-  float coarse = h;
-  if (odd.x > 0.5 && odd.y < 0.5) coarse = 0.5 * (heightAt(t - vec2(q, 0.0)) + heightAt(t + vec2(q, 0.0)));
-  else if (odd.x < 0.5 && odd.y > 0.5) coarse = 0.5 * (heightAt(t - vec2(0.0, q)) + heightAt(t + vec2(0.0, q)));
-  else if (odd.x > 0.5 && odd.y > 0.5) coarse = 0.5 * (heightAt(t + vec2(-q, q)) + heightAt(t + vec2(q, -q)));
-  w.y = mix(h, coarse, k);
+  float d = distance(camera_position, w);
+  int m = level;
+  float range = lod_distance * exp2(float(m));
+  while (m < min(level + 1, top_level) && d > range) {
+    ++m;
+    range *= 2.0;
+  }
+  float s = quad_texels * exp2(float(m - level));
+  float k = m < top_level ? clamp((d - 0.7 * range) / (0.3 * range), 0.0, 1.0) : 0.0;  // 1 beyond the band
+  float fine = m == level ? h : meshHeight(t, s);
+  w.y = k > 0.0 ? mix(fine, meshHeight(t, 2.0 * s), k) : fine;
   world = w;
   map_uv = (t + 0.5) / map_size;
   gl_Position = view_projection * vec4(w, 1.0);

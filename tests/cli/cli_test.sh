@@ -672,6 +672,60 @@ case_render() {
   json out.txt "r=d['results'][0]; assert r['fail_percent'] > 5, r['fail_percent']"
 }
 
+# Terrain LOD: no popping. A patch switches level when its distance crosses a level's range, so
+# the LOD sees a slow dolly as the ranges moving past the patches; here the camera stands still
+# and lod_distance grows 0.5% per frame (40 frames, many level switches), which isolates the LOD
+# from the camera's own motion. The frame-to-frame change of Z (mean over the image of
+# min(|dZ|, 50 m)) must stay smooth: no frame exceeds the median of its neighbours by more than
+# 0.1 m. The same sweep with the geomorph taken out of the shader (--shader-dir) must fail it.
+case_render_lod_popping() {
+  sed -n '/^case_render_lod() {/,/^YAML/p' "$SRC/tests/cli/cli_test.sh" | sed '1,2d;$d' > lod_base.yaml
+  sweep() {  # sweep DIR [--shader-dir D]
+    local dir=$1; shift
+    for i in $(seq 0 39); do
+      { cat lod_base.yaml; cat <<YAML
+render:
+  resolution: [240, 160]
+  frames: 1
+  time: {start: 12.0, end: 12.0}
+  output: $dir/f$i.#.exr
+  terrain: {stride: 1, grid: 8, lod_distance: $(python3 -c "print(40.0 * 1.005 ** $i)")}
+  sky: {}
+  camera:
+    - {frame: 0, position: [0.0, 220.0, 700.0], look_at: [0.0, 0.0, 0.0], fov: 60.0}
+    - {frame: 1, position: [0.0, 220.0, 700.0], look_at: [0.0, 0.0, 0.0], fov: 60.0}
+YAML
+      } > sweep.yaml
+      "$DUSK" render sweep.yaml -q "$@" || fail "render $dir frame $i failed"
+    done
+    for i in $(seq 0 38); do
+      oiiotool $dir/f$i.0.exr --ch Z $dir/f$((i + 1)).0.exr --ch Z --absdiff --clamp:max=50 --printstats 2>&1 |
+        sed -n 's/.*Stats Avg: *\([0-9.eE+-]*\).*/\1/p'
+    done > $dir.txt
+    [[ $(wc -l < $dir.txt) == 39 ]] || fail "oiiotool stats missing for $dir"
+  }
+  cat > jumps.py <<'PY'
+import sys
+v = [float(x) for x in open(sys.argv[1])]
+jumps = []
+for i in range(len(v)):
+    nb = sorted(v[max(0, i - 3):i] + v[i + 1:i + 4])
+    jumps.append(v[i] - nb[len(nb) // 2])
+print("%.4f %d" % (max(jumps), jumps.index(max(jumps))))
+PY
+  sweep morph
+  read -r jump at < <(python3 jumps.py morph.txt)
+  echo "geomorphed: largest jump $jump m at frame $at"
+  python3 -c "assert $jump < 0.1" || fail "the terrain pops: frame $at changes $jump m more than its neighbours"
+  cp -r "$SRC/shaders" nomorph
+  sed -i 's/  w.y = k > 0.0 ? mix(fine, meshHeight(t, 2.0 \* s), k) : fine;/  w.y = h;/' nomorph/terrain.vert
+  grep -q '  w.y = h;' nomorph/terrain.vert || fail "could not take the geomorph out of shaders/terrain.vert (the test needs updating)"
+  sweep plain --shader-dir nomorph
+  read -r jump at < <(python3 jumps.py plain.txt)
+  echo "without geomorphing: largest jump $jump m at frame $at"
+  python3 -c "assert $jump > 0.3" || fail "the test does not see the pops of a terrain without geomorphing ($jump m)"
+}
+
 # A UTC timeline with the real sun: the frames' sun is the one `dusk sun` gives for each instant.
 case_render_utc() {
   python3 - "$SRC/tests/golden/render_times/scene.yaml" <<'PY'
