@@ -63,10 +63,14 @@ struct GpuMesh {
 };
 
 // The LOD patch grid: (grid + 1)² vertices with integer coordinates, indexed for quads x quads.
+// A patch: `quads` x `quads` quads of a (grid + 1)² vertex grid, vertices (i, j, 0), and a skirt
+// around it: each border vertex once more as (i, j, 1), which terrain.vert lowers, joined to the
+// border by a strip of quads. The skirt hides the pinholes that float rounding and the geomorph
+// can leave where patches of two levels meet (8 · quads triangles).
 void uploadPatchGrid(GpuMesh& mesh, const GlApi& gl, int grid, int quads) {
   std::vector<float> v;
   for (int j = 0; j <= grid; ++j) {
-    for (int i = 0; i <= grid; ++i) v.insert(v.end(), {static_cast<float>(i), static_cast<float>(j)});
+    for (int i = 0; i <= grid; ++i) v.insert(v.end(), {static_cast<float>(i), static_cast<float>(j), 0.0f});
   }
   std::vector<uint32_t> idx;
   const uint32_t row = static_cast<uint32_t>(grid + 1);
@@ -76,7 +80,22 @@ void uploadPatchGrid(GpuMesh& mesh, const GlApi& gl, int grid, int quads) {
       idx.insert(idx.end(), {a, b, c, c, b, d});  // split along (0,1)-(1,0), as terrain.vert assumes
     }
   }
-  mesh.upload(gl, v.data(), v.size(), 2, idx);
+  // The border, once around: (0,0) -> (q,0) -> (q,q) -> (0,q) -> (0,0).
+  std::vector<std::pair<int, int>> ring;
+  for (int i = 0; i < quads; ++i) ring.emplace_back(i, 0);
+  for (int j = 0; j < quads; ++j) ring.emplace_back(quads, j);
+  for (int i = quads; i > 0; --i) ring.emplace_back(i, quads);
+  for (int j = quads; j > 0; --j) ring.emplace_back(0, j);
+  const uint32_t first_skirt = static_cast<uint32_t>(v.size() / 3);
+  for (const auto& [i, j] : ring) v.insert(v.end(), {static_cast<float>(i), static_cast<float>(j), 1.0f});
+  const uint32_t n = static_cast<uint32_t>(ring.size());
+  for (uint32_t k = 0; k < n; ++k) {
+    const uint32_t next = (k + 1) % n;
+    const uint32_t a = static_cast<uint32_t>(ring[k].second) * row + static_cast<uint32_t>(ring[k].first);
+    const uint32_t b = static_cast<uint32_t>(ring[next].second) * row + static_cast<uint32_t>(ring[next].first);
+    idx.insert(idx.end(), {a, b, first_skirt + next, a, first_skirt + next, first_skirt + k});
+  }
+  mesh.upload(gl, v.data(), v.size(), 3, idx);
 }
 
 // RGBA float pixels of an image's channels `names` (missing ones: 0, alpha 1).
@@ -321,7 +340,7 @@ Image Renderer::render(int frame, int samples) {
     gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
     gl.ProgramUniform1i(tp, level, lp.level);
     (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
-    triangles += static_cast<size_t>(2 * lp.quads * lp.quads);
+    triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
   }
   gl.Finish();
   context_.check("frame");

@@ -7,7 +7,7 @@
 // patch's level), and the height blends from the level-m mesh's height there to the level-(m+1)
 // mesh's over the band's last 30%. So when a patch is replaced by its four children (or they by
 // it), the shared vertices keep their heights and the new ones start on the old surface: no pop.
-layout(location = 0) in vec2 grid;  // vertex coordinates in the patch, in quads
+layout(location = 0) in vec3 grid;  // vertex coordinates in the patch, in quads; z = 1: skirt
 uniform sampler2D heightmap;         // metres, one texel per sample
 uniform vec2 map_size;               // texels
 uniform float texel_size;            // metres
@@ -34,7 +34,7 @@ float meshHeight(vec2 t, float s) {
 }
 
 void main() {
-  vec2 t = min(patch_origin + grid * quad_texels, map_size - 1.0);
+  vec2 t = min(patch_origin + grid.xy * quad_texels, map_size - 1.0);
   float h = heightAt(t);
   vec3 w = vec3((t.x - 0.5 * (map_size.x - 1.0)) * texel_size, h, (t.y - 0.5 * (map_size.y - 1.0)) * texel_size);
   float d = distance(camera_position, w);
@@ -48,6 +48,10 @@ void main() {
   float k = m < top_level ? clamp((d - 0.7 * range) / (0.3 * range), 0.0, 1.0) : 0.0;  // 1 beyond the band
   float fine = m == level ? h : meshHeight(t, s);
   w.y = k > 0.0 ? mix(fine, meshHeight(t, 2.0 * s), k) : fine;
+  // The skirt hangs a quad's width below the patch border (deeper than any mismatch there); not
+  // within a quad of the heightmap's own edge, where it would show beyond the terrain.
+  bool near_edge = any(lessThanEqual(t, vec2(quad_texels))) || any(greaterThanEqual(t, map_size - 1.0 - quad_texels));
+  if (grid.z > 0.5 && !near_edge) w.y -= quad_texels * texel_size;
   world = w;
   map_uv = (t + 0.5) / map_size;
   gl_Position = view_projection * vec4(w, 1.0);
