@@ -196,6 +196,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   Progress progress(progressModeFor(global.progress, global.quiet, ::isatty(STDERR_FILENO) == 1), frames.size());
   size_t rendered = 0, skipped = 0;
   double render_seconds = 0;
+  render::FrameTiming timing;  // summed over the rendered frames
   for (long f : frames) {
     const std::string name = fmt::format("frame {}", f);
     if (options.resume && complete(s, static_cast<int>(f))) {
@@ -208,6 +209,11 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     Image img = renderer.render(static_cast<int>(f), options.samples);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rendered;
+    const render::FrameTiming& t = renderer.timing();
+    timing.sky_ms += t.sky_ms;
+    timing.terrain_ms += t.terrain_ms;
+    timing.readback_ms += t.readback_ms;
+    timing.total_ms += t.total_ms;
     writer.push({static_cast<int>(f), std::move(img)});
     const double per = render_seconds / static_cast<double>(rendered);
     progress.finished(name, fmt::format("{} (ETA {})", formatSeconds(per), formatSeconds(per * static_cast<double>(frames.size() - rendered - skipped))));
@@ -217,6 +223,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (global.json) {
     nlohmann::json out = {{"frames", rendered}, {"skipped", skipped}, {"seconds", seconds}, {"render_seconds", render_seconds},
                           {"output", s.output.name(0)}, {"resolution", {s.width, s.height}}, {"gl", context->info().renderer}};
+    const double n = std::max<double>(1.0, static_cast<double>(rendered));
+    out["per_frame_ms"] = {{"gl_sky", timing.sky_ms / n},        {"gl_terrain", timing.terrain_ms / n}, {"readback", timing.readback_ms / n},
+                           {"cpu", timing.cpuMs() / n},          {"total", timing.total_ms / n}};
     std::fputs((out.dump(2) + "\n").c_str(), stdout);
   } else if (!global.quiet) {
     std::fputs(fmt::format("{} frames rendered{} at {}x{} in {} ({} per frame on {}); {}\n", rendered,

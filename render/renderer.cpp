@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -286,6 +287,10 @@ Image Renderer::render(int frame, int samples) {
   const WindState wind = windAt(s.wind, seconds);
   std::vector<float> color, depth;
   size_t triangles = 0, patch_count = 0;
+  const auto clock_start = std::chrono::steady_clock::now();
+  timing_ = FrameTiming{};
+  GLuint stamps[3] = {0, 0, 0};
+  gl.CreateQueries(GL_TIMESTAMP, 3, stamps);
   for (int sample = 0; sample < std::max(samples, 1); ++sample) {
   // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
   const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
@@ -297,6 +302,7 @@ Image Renderer::render(int frame, int samples) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
   // Sky first, at the far plane, without depth.
+  gl.QueryCounter(stamps[0], GL_TIMESTAMP);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
   const GLuint sp = gpu_->sky->id();
@@ -313,7 +319,10 @@ Image Renderer::render(int frame, int samples) {
   gl.BindTextureUnit(4, gpu_->stars);
   if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
   gpu_->dome.draw();
-  // Terrain.
+  // Terrain. (Each pass is finished before the next timestamp: software GL such as llvmpipe
+  // rasterises at the flush, and the timestamps must see the pass done.)
+  gl.Finish();
+  gl.QueryCounter(stamps[1], GL_TIMESTAMP);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthMask(GL_TRUE);
   gl.DepthFunc(GL_LESS);
@@ -343,8 +352,15 @@ Image Renderer::render(int frame, int samples) {
     triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
   }
   gl.Finish();
+  gl.QueryCounter(stamps[2], GL_TIMESTAMP);
+  gl.Finish();
   context_.check("frame");
+  GLuint64 ns[3] = {0, 0, 0};
+  for (int q = 0; q < 3; ++q) gl.GetQueryObjectui64v(stamps[q], GL_QUERY_RESULT, &ns[q]);
+  timing_.sky_ms += static_cast<double>(ns[1] - ns[0]) * 1e-6;
+  timing_.terrain_ms += static_cast<double>(ns[2] - ns[1]) * 1e-6;
 
+  const auto read_start = std::chrono::steady_clock::now();
   std::vector<float> c = gpu_->fb->readColor();
   if (sample == 0) {
     color = std::move(c);
@@ -352,7 +368,9 @@ Image Renderer::render(int frame, int samples) {
   } else {
     for (size_t i = 0; i < color.size(); ++i) color[i] += c[i];
   }
+  timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   }
+  gl.DeleteQueries(3, stamps);
   if (samples > 1) {
     for (float& v : color) v /= static_cast<float>(samples);
   }
@@ -394,6 +412,7 @@ Image Renderer::render(int frame, int samples) {
   };
   img.matrices["worldToCamera"] = rowMajor(view);
   img.matrices["worldToNDC"] = rowMajor(proj * view);
+  timing_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - clock_start).count();
   return img;
 }
 

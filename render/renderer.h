@@ -21,6 +21,14 @@ namespace dusk::render {
 // The baked files the renderer reads, by asset name (each asset's files in output order).
 using AssetFiles = std::map<std::string, std::vector<std::filesystem::path>>;
 
+// Where a frame's time went, summed over its samples (milliseconds): GL time of each pass from
+// timestamp queries, the read-back, and the whole render() call on the CPU's clock. CPU-side
+// work = total - sky - terrain - readback (LOD selection, uniforms, accumulation, the image).
+struct FrameTiming {
+  double sky_ms = 0, terrain_ms = 0, readback_ms = 0, total_ms = 0;
+  double cpuMs() const { return total_ms - sky_ms - terrain_ms - readback_ms; }
+};
+
 class Renderer {
  public:
   Renderer(GlContext& context, const RenderSettings& settings, const AssetFiles& assets,
@@ -31,12 +39,15 @@ class Renderer {
   // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use); Z comes
   // from the first, unjittered sample.
   Image render(int frame, int samples = 1);
+  // The timing of the last render().
+  const FrameTiming& timing() const { return timing_; }
 
  private:
   struct Gpu;
   GlContext& context_;
   const RenderSettings& settings_;
   std::unique_ptr<Gpu> gpu_;
+  FrameTiming timing_;
 };
 
 // The gradient's u for a sun elevation, piecewise linear: 0 at 30° and above, 0.3 (the end of

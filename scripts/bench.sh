@@ -66,5 +66,8 @@ wall = open(sys.argv[2]).read().strip().splitlines()[-1]
 n, r, s = d["frames"], d["render_seconds"], d["seconds"]
 print(f"dusk render, default island at 1280x720, {n} frames on {d['gl']}: {1000 * r / n:.0f} ms per frame (target < 1 s), "
       f"{s:.2f} s in all including bake check and set-up; {wall}")
+t = d["per_frame_ms"]
+print(f"  per frame: GL sky pass {t['gl_sky']:.1f} ms, GL terrain pass {t['gl_terrain']:.1f} ms (timer queries), read-back {t['readback']:.1f} ms, "
+      f"CPU-side work {t['cpu']:.1f} ms = {100 * t['cpu'] / t['total']:.1f}% of {t['total']:.1f} ms (target < 10%)")
 PY
 fi

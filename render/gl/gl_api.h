@@ -11,6 +11,10 @@ namespace dusk::render {
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                                                              \
   X(PFNGLGETERRORPROC, GetError)                                                                    \
   X(PFNGLFINISHPROC, Finish)                                                                        \
+  X(PFNGLCREATEQUERIESPROC, CreateQueries)                                                          \
+  X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                                          \
+  X(PFNGLQUERYCOUNTERPROC, QueryCounter)                                                            \
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)                                              \
   X(PFNGLVIEWPORTPROC, Viewport)                                                                    \
   X(PFNGLENABLEPROC, Enable)                                                                        \
   X(PFNGLDISABLEPROC, Disable)                                                                      \
