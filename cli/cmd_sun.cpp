@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <regex>
 
 #include "bake/astro/spa.h"
@@ -102,11 +104,14 @@ int runSun(const GlobalOptions& global, const SunOptions& o) {
   obs.pressure_mbar = o.pressure;
   obs.temperature_c = o.temperature;
   const bool dt_given = o.delta_t.has_value();
-  const double dt = dt_given ? *o.delta_t : astro::deltaT(date.year + (date.month - 0.5) / 12.0);
+  const double dt = dt_given ? *o.delta_t : astro::deltaT(date.year, date.month);
 
+  // The solar position at local hours of the date.
+  auto at = [&](double hours) {
+    return astro::solarPosition(astro::julianDay(date.year, date.month, date.day + (hours - date.utc_offset_hours) / 24.0), dt, obs);
+  };
   const double local_hours = clock.h + clock.m / 60.0 + clock.s / 3600.0;
-  const double jd = astro::julianDay(date.year, date.month, date.day + (local_hours - date.utc_offset_hours) / 24.0);
-  const astro::SolarPosition p = astro::solarPosition(jd, dt, obs);
+  const astro::SolarPosition p = at(local_hours);
 
   struct Event {
     const char* key;
@@ -134,12 +139,13 @@ int runSun(const GlobalOptions& global, const SunOptions& o) {
   const std::string day = dateText(date), tz = offsetText(date.utc_offset_hours);
   auto iso = [&](double hours) { return fmt::format("{}T{}{}", day, clockText(hours), tz); };
   std::optional<double> noon_elevation;
-  if (events[6].hours) {
-    noon_elevation = astro::solarPosition(astro::julianDay(date.year, date.month, date.day + (*events[6].hours - date.utc_offset_hours) / 24.0), dt, obs)
-                         .elevation_deg;
+  auto hoursOf = [&](std::string_view key) {
+    return std::find_if(events.begin(), events.end(), [&](const Event& e) { return e.key == key; })->hours;
+  };
+  const std::optional<double> noon = hoursOf("solar_noon"), sunrise = hoursOf("sunrise"), sunset = hoursOf("sunset");
+  if (noon) {
+    noon_elevation = at(*noon).elevation_deg;
   }
-  const auto& sunrise = events[4].hours;
-  const auto& sunset = events[8].hours;
   std::optional<double> day_length;
   if (sunrise && sunset && *sunset > *sunrise) day_length = *sunset - *sunrise;
   // Without a sunrise or a sunset the sun stays up (or down) all day: say which.

@@ -140,11 +140,13 @@ struct Renderer::Gpu {
   std::unique_ptr<TerrainLod> lod;
   std::unique_ptr<CameraPath> camera;
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
+  GLuint stamps[3] = {0, 0, 0};  // timestamps: sky start, terrain start, terrain end
   const GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
     GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights};
     gl->DeleteTextures(7, t);
+    gl->DeleteQueries(3, stamps);
   }
 };
 
@@ -152,6 +154,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
     : context_(context), settings_(s), gpu_(std::make_unique<Gpu>()) {
   const GlApi& gl = context.gl();
   gpu_->gl = &gl;
+  gl.CreateQueries(GL_TIMESTAMP, 3, gpu_->stamps);
   gpu_->sky = std::make_unique<Program>(context, "sky.vert", "sky.frag", shader_dir);
   gpu_->terrain = std::make_unique<Program>(context, "terrain.vert", "terrain.frag", shader_dir);
   gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, true);
@@ -289,8 +292,15 @@ Image Renderer::render(int frame, int samples) {
   size_t triangles = 0, patch_count = 0;
   const auto clock_start = std::chrono::steady_clock::now();
   timing_ = FrameTiming{};
-  GLuint stamps[3] = {0, 0, 0};
-  gl.CreateQueries(GL_TIMESTAMP, 3, stamps);
+  const GLuint* stamps = gpu_->stamps;
+  // The light and the eye, as both passes read them.
+  auto setLight = [&](const Program& program) {
+    const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
+    gl.ProgramUniform3f(program.id(), program.uniform("sun_direction"), sd.x, sd.y, sd.z);
+    gl.ProgramUniform3f(program.id(), program.uniform("sun_color"), sc.x, sc.y, sc.z);
+    gl.ProgramUniform3f(program.id(), program.uniform("ambient"), amb.x, amb.y, amb.z);
+    gl.ProgramUniform3f(program.id(), program.uniform("camera_position"), cam.x, cam.y, cam.z);
+  };
   for (int sample = 0; sample < std::max(samples, 1); ++sample) {
   // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
   const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
@@ -300,7 +310,6 @@ Image Renderer::render(int frame, int samples) {
   gpu_->fb->bind();
   gl.ClearColor(0, 0, 0, 1);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
   // Sky first, at the far plane, without depth.
   gl.QueryCounter(stamps[0], GL_TIMESTAMP);
   gl.Disable(GL_DEPTH_TEST);
@@ -308,11 +317,8 @@ Image Renderer::render(int frame, int samples) {
   const GLuint sp = gpu_->sky->id();
   gl.UseProgram(sp);
   gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
-  gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_direction"), sd.x, sd.y, sd.z);
-  gl.ProgramUniform3f(sp, gpu_->sky->uniform("sun_color"), sc.x, sc.y, sc.z);
+  setLight(*gpu_->sky);
   gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
-  gl.ProgramUniform3f(sp, gpu_->sky->uniform("ambient"), amb.x, amb.y, amb.z);
-  gl.ProgramUniform3f(sp, gpu_->sky->uniform("camera_position"), cam.x, cam.y, cam.z);
   gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
                       static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
   gl.BindTextureUnit(3, gpu_->gradient);
@@ -329,10 +335,7 @@ Image Renderer::render(int frame, int samples) {
   const GLuint tp = gpu_->terrain->id();
   gl.UseProgram(tp);
   gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("sun_direction"), sd.x, sd.y, sd.z);
-  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("sun_color"), sc.x, sc.y, sc.z);
-  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("ambient"), amb.x, amb.y, amb.z);
-  gl.ProgramUniform3f(tp, gpu_->terrain->uniform("camera_position"), cam.x, cam.y, cam.z);
+  setLight(*gpu_->terrain);
   gl.BindTextureUnit(0, gpu_->normals);
   gl.BindTextureUnit(1, gpu_->albedo);
   gl.BindTextureUnit(2, gpu_->detail);
@@ -370,7 +373,6 @@ Image Renderer::render(int frame, int samples) {
   }
   timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   }
-  gl.DeleteQueries(3, stamps);
   if (samples > 1) {
     for (float& v : color) v /= static_cast<float>(samples);
   }

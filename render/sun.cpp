@@ -54,7 +54,7 @@ Sun sunAt(const SunSettings& s, const TimeOfDay& time) {
     const std::time_t t = static_cast<std::time_t>(*time.utc_seconds);
     std::tm tm{};
     gmtime_r(&t, &tm);
-    dt = astro::deltaT(tm.tm_year + 1900 + (tm.tm_mon + 0.5) / 12.0);
+    dt = astro::deltaT(tm.tm_year + 1900, tm.tm_mon + 1);
   }
   const astro::SolarPosition p = astro::solarPosition(jd, dt, s.observer);
   return sunFromAngles(p.elevation_deg, p.azimuth_deg, s.light);

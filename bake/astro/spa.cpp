@@ -174,6 +174,8 @@ double deltaT(double y) {
   return long_term;
 }
 
+double deltaT(int year, int month) { return deltaT(year + (month - 0.5) / 12.0); }
+
 SolarPosition solarPosition(double jd, double delta_t, const Observer& o) {
   const Geocentric g = geocentric(jd, delta_t);
   SolarPosition p;

@@ -56,6 +56,8 @@ double julianDayFromUnix(double unix_seconds);
 // expressions of Espenak & Meeus (2006, "Five Millennium Canon of Solar Eclipses", after Morrison
 // & Stephenson 2004), valid -1999..3000 (the long-term parabola outside).
 double deltaT(double decimal_year);
+// ΔT for the middle of a month.
+double deltaT(int year, int month);
 
 SolarPosition solarPosition(double jd_ut, double delta_t_seconds, const Observer& observer);
 

@@ -60,11 +60,11 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
       const std::string start = t->string("utc_start"), end = t->string("utc_end");
       const double step = t->number("step", 0.001, 1e9);
       constexpr const char* kIso = "an ISO 8601 UTC time like 2026-06-21T04:00:00Z";
-      if (!parseUtc(start)) throw t->error("utc_start", fmt::format("\"{}\" is not {}", start, kIso));
-      const auto b = parseUtc(end);
+      const auto a = parseUtc(start), b = parseUtc(end);
+      if (!a) throw t->error("utc_start", fmt::format("\"{}\" is not {}", start, kIso));
       if (!b) throw t->error("utc_end", fmt::format("\"{}\" is not {}", end, kIso));
-      if (*b < *parseUtc(start)) throw t->error("utc_end", fmt::format("{} is before utc_start {}", end, start));
-      if (static_cast<double>(*b - *parseUtc(start)) / step >= 100000) throw t->error("step", "more than 100000 frames");
+      if (*b < *a) throw t->error("utc_end", fmt::format("{} is before utc_start {}", end, start));
+      if (static_cast<double>(*b - *a) / step >= 100000) throw t->error("step", "more than 100000 frames");
       s.timeline = Timeline::utc(start, end, step, "time");
       if (r.has("frames") && r.integer("frames", 1, 100000) != s.timeline.frames()) {
         throw r.error("frames", fmt::format("the UTC timeline has {} frames (utc_start to utc_end every {} s); remove frames or make it {}",
