@@ -40,14 +40,16 @@ namespace {
 
 struct Job {
   int frame;
-  Image image;
+  render::RenderedFrame frame_images;
 };
 
 // Writes frames (EXR, then the preview) on its own thread, each file atomically.
 class FrameWriter {
  public:
-  FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common) : settings_(s), common_(std::move(common)) {
-    if (s.preview) preview_ = std::make_unique<render::Preview>(s.view);
+  // gpu_previews: the renderer makes the previews; otherwise the writer applies OpenColorIO.
+  FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common, bool gpu_previews)
+      : settings_(s), common_(std::move(common)) {
+    if (s.preview && !gpu_previews) preview_ = std::make_unique<render::Preview>(s.view);
     // Two writers: encoding a frame (ZIP and PNG deflate) costs about as much as rendering one.
     for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { run(); });
   }
@@ -99,21 +101,25 @@ class FrameWriter {
     }
   }
   void write(Job& job) {
-    for (const auto& [k, v] : common_) job.image.attributes[k] = v;
+    Image scene = job.frame_images.scene();
+    for (const auto& [k, v] : common_) scene.attributes[k] = v;
     io::ExrOptions half;
     half.half = true;
     half.compression = "zip";
     half.zip_level = 4;  // a little larger than the default 6, much faster to write
-    io::writeExr(settings_.output.name(job.frame), job.image, half);
-    if (preview_) {
-      Image linear = job.image;
+    io::writeExr(settings_.output.name(job.frame), scene, half);
+    if (!settings_.preview) return;
+    io::ImageWriteOptions eight;
+    eight.bits = 8;
+    eight.level = 3;
+    if (std::optional<Image> display = job.frame_images.preview()) {
+      io::writeImage(settings_.preview->name(job.frame), *display, eight);
+    } else {
+      Image linear = scene;
       const float k = static_cast<float>(std::exp2(settings_.exposure));
       for (size_t p = 0; p < linear.pixelCount(); ++p) {
         for (int c = 0; c < 3; ++c) linear.pixels[p * linear.channelCount() + c] *= k;
       }
-      io::ImageWriteOptions eight;
-      eight.bits = 8;
-      eight.level = 3;
       io::writeImage(settings_.preview->name(job.frame), preview_->apply(linear), eight);
     }
   }
@@ -192,10 +198,11 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   std::map<std::string, ImageAttribute> common = {{"dusk_version", std::string(kVersion)},
                                                   {"config_xxh3", hashBytes(doc.text).hex()},
                                                   {"gl_renderer", context->info().renderer}};
-  FrameWriter writer(s, common);
+  FrameWriter writer(s, common, renderer.displaysOnGpu());
   Progress progress(progressModeFor(global.progress, global.quiet, ::isatty(STDERR_FILENO) == 1), frames.size());
   size_t rendered = 0, skipped = 0;
   double render_seconds = 0;
+  const auto sequence_start = std::chrono::steady_clock::now();
   render::FrameTiming timing;  // summed over the rendered frames
   for (long f : frames) {
     const std::string name = fmt::format("frame {}", f);
@@ -206,26 +213,27 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     }
     progress.started(name);
     const auto t0 = std::chrono::steady_clock::now();
-    Image img = renderer.render(static_cast<int>(f), options.samples);
+    render::RenderedFrame img = renderer.render(static_cast<int>(f), options.samples);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rendered;
-    const render::FrameTiming& t = renderer.timing();
-    timing.sky_ms += t.sky_ms;
-    timing.terrain_ms += t.terrain_ms;
-    timing.readback_ms += t.readback_ms;
-    timing.total_ms += t.total_ms;
+    timing += renderer.timing();
     writer.push({static_cast<int>(f), std::move(img)});
     const double per = render_seconds / static_cast<double>(rendered);
     progress.finished(name, fmt::format("{} (ETA {})", formatSeconds(per), formatSeconds(per * static_cast<double>(frames.size() - rendered - skipped))));
   }
   writer.finish();
+  // From the first frame's render to the last file written: with writing fully overlapped, the
+  // sum of the render times plus the last frame's write.
+  const double sequence_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sequence_start).count();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (global.json) {
-    nlohmann::json out = {{"frames", rendered}, {"skipped", skipped}, {"seconds", seconds}, {"render_seconds", render_seconds},
+    nlohmann::ordered_json out = {{"frames", rendered}, {"skipped", skipped}, {"seconds", seconds}, {"render_seconds", render_seconds},
+                          {"sequence_seconds", sequence_seconds},
                           {"output", s.output.name(0)}, {"resolution", {s.width, s.height}}, {"gl", context->info().renderer}};
     const double n = std::max<double>(1.0, static_cast<double>(rendered));
-    out["per_frame_ms"] = {{"gl_sky", timing.sky_ms / n},        {"gl_terrain", timing.terrain_ms / n}, {"readback", timing.readback_ms / n},
-                           {"cpu", timing.cpuMs() / n},          {"total", timing.total_ms / n}};
+    nlohmann::ordered_json passes = nlohmann::ordered_json::object();  // in the order they run
+    for (const auto& [name, t] : timing.passes) passes[name] = {{"gl", t.gl_ms / n}, {"wall", t.wall_ms / n}};
+    out["per_frame_ms"] = {{"passes", passes}, {"readback", timing.readback_ms / n}, {"cpu", timing.cpuMs() / n}, {"total", timing.total_ms / n}};
     std::fputs((out.dump(2) + "\n").c_str(), stdout);
   } else if (!global.quiet) {
     std::fputs(fmt::format("{} frames rendered{} at {}x{} in {} ({} per frame on {}); {}\n", rendered,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +16,7 @@
 #include "bake/io/exr_io.h"
 #include "render/gl/framebuffer.h"
 #include "render/gl/shader.h"
+#include "render/output/preview.h"
 #include "render/terrain_lod.h"
 
 namespace dusk::render {
@@ -25,6 +27,30 @@ double gradientU(double e) {
   if (e >= -10.0) return 0.5 - 0.02 * e;
   if (e >= -18.0) return 0.7 + 0.3 * (-10.0 - e) / 8.0;
   return 1.0;
+}
+
+double FrameTiming::cpuMs() const {
+  double passes_ms = 0;
+  for (const auto& [name, t] : passes) passes_ms += t.wall_ms;
+  return std::max(0.0, total_ms - passes_ms - readback_ms);
+}
+
+PassTiming& FrameTiming::pass(const std::string& name) {
+  for (auto& [n, t] : passes) {
+    if (n == name) return t;
+  }
+  return passes.emplace_back(name, PassTiming{}).second;
+}
+
+FrameTiming& FrameTiming::operator+=(const FrameTiming& o) {
+  for (const auto& [name, t] : o.passes) {
+    PassTiming& mine = pass(name);
+    mine.gl_ms += t.gl_ms;
+    mine.wall_ms += t.wall_ms;
+  }
+  readback_ms += o.readback_ms;
+  total_ms += o.total_ms;
+  return *this;
 }
 
 namespace {
@@ -134,19 +160,22 @@ const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string&
 }  // namespace
 
 struct Renderer::Gpu {
-  std::unique_ptr<Program> sky, terrain;
-  std::unique_ptr<Framebuffer> fb;
+  std::unique_ptr<Program> sky, terrain, accumulate, display;
+  std::unique_ptr<Framebuffer> fb, accumulation, display_fb;
+  GLuint empty_vao = 0;  // full-screen triangles come from gl_VertexID
   GpuMesh dome, full, quadrant;
   std::unique_ptr<TerrainLod> lod;
   std::unique_ptr<CameraPath> camera;
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
-  GLuint stamps[3] = {0, 0, 0};  // timestamps: sky start, terrain start, terrain end
+  static constexpr int kMaxPasses = 8;
+  GLuint stamps[2 * kMaxPasses] = {};  // timestamps: each pass's start and end
   const GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
     GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights};
     gl->DeleteTextures(7, t);
-    gl->DeleteQueries(3, stamps);
+    gl->DeleteVertexArrays(1, &empty_vao);
+    gl->DeleteQueries(2 * kMaxPasses, stamps);
   }
 };
 
@@ -154,11 +183,26 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
     : context_(context), settings_(s), gpu_(std::make_unique<Gpu>()) {
   const GlApi& gl = context.gl();
   gpu_->gl = &gl;
-  gl.CreateQueries(GL_TIMESTAMP, 3, gpu_->stamps);
+  gl.CreateQueries(GL_TIMESTAMP, 2 * Gpu::kMaxPasses, gpu_->stamps);
   gpu_->sky = std::make_unique<Program>(context, "sky.vert", "sky.frag", shader_dir);
   gpu_->terrain = std::make_unique<Program>(context, "terrain.vert", "terrain.frag", shader_dir);
-  gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, true);
+  gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA32F);
   gpu_->camera = std::make_unique<CameraPath>(s.camera);
+  gl.CreateVertexArrays(1, &gpu_->empty_vao);
+  gpu_->accumulate = std::make_unique<Program>(context, "fullscreen.vert", "accumulate.frag", shader_dir);
+  gl.ProgramUniform1i(gpu_->accumulate->id(), gpu_->accumulate->uniform("image0"), 0);
+  // Previews on the GPU when OpenColorIO's transform is plain GLSL (no LUT textures).
+  if (s.preview) {
+    const std::string ocio = Preview(s.view).glsl();
+    if (!ocio.empty()) {
+      gpu_->display = std::make_unique<Program>(context, "fullscreen.vert", "display.frag", shader_dir,
+                                                GeneratedSources{{"generated/ocio_display.glsl", ocio}});
+      gpu_->display_fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA8, false);
+      const GLuint dp = gpu_->display->id();
+      gl.ProgramUniform1i(dp, gpu_->display->uniform("image0"), 0);
+      gl.ProgramUniform1f(dp, gpu_->display->uniform("exposure_scale"), static_cast<float>(std::exp2(s.exposure)));
+    }
+  }
 
   // Dome: the baked geodesic sphere (its .drc).
   io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
@@ -254,6 +298,8 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
 
 Renderer::~Renderer() = default;
 
+bool Renderer::displaysOnGpu() const { return gpu_->display != nullptr; }
+
 namespace {
 
 // Element i of the Halton sequence in base b, in [0, 1).
@@ -276,9 +322,78 @@ glm::dmat4 jittered(glm::dmat4 p, double dx, double dy, int width, int height) {
   return p;
 }
 
+// Times the passes of one sample: at a pass's start a GL timestamp and the CPU clock; at its end
+// glFinish (software GL rasterises at the flush, and both clocks must see the pass done), then
+// both again. The timestamps are read when the sample is done.
+class PassClock {
+ public:
+  PassClock(const GlApi& gl, const GLuint* queries, int max_passes) : gl_(gl), queries_(queries), max_(max_passes) {}
+  void begin(const char* name) {
+    if (count_ == max_) throw std::logic_error("PassClock: too many passes");
+    names_[static_cast<size_t>(count_)] = name;
+    gl_.QueryCounter(queries_[2 * count_], GL_TIMESTAMP);
+    start_ = std::chrono::steady_clock::now();
+  }
+  void end() {
+    gl_.Finish();
+    wall_[static_cast<size_t>(count_)] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    gl_.QueryCounter(queries_[2 * count_ + 1], GL_TIMESTAMP);
+    ++count_;
+  }
+  void addTo(FrameTiming& timing) const {
+    gl_.Finish();
+    for (int i = 0; i < count_; ++i) {
+      GLuint64 ns[2] = {0, 0};
+      for (int k = 0; k < 2; ++k) gl_.GetQueryObjectui64v(queries_[2 * i + k], GL_QUERY_RESULT, &ns[k]);
+      PassTiming& t = timing.pass(names_[static_cast<size_t>(i)]);
+      t.gl_ms += static_cast<double>(ns[1] - ns[0]) * 1e-6;
+      t.wall_ms += wall_[static_cast<size_t>(i)];
+    }
+  }
+
+ private:
+  const GlApi& gl_;
+  const GLuint* queries_;
+  int max_, count_ = 0;
+  std::array<const char*, 16> names_{};
+  std::array<double, 16> wall_{};
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
-Image Renderer::render(int frame, int samples) {
+Image RenderedFrame::scene() const {
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.channels = {"R", "G", "B", "A", "Z"};
+  img.pixels.resize(img.pixelCount() * 5);
+  for (size_t p = 0; p < img.pixelCount(); ++p) {
+    float* o = &img.pixels[p * 5];
+    for (int c = 0; c < 3; ++c) o[c] = rgba[p * 4 + c];
+    o[3] = 1.0f;
+    const double d = depth[p];
+    // GL depth in [0, 1] back to the distance along the view axis; the sky is "infinitely" far.
+    o[4] = d >= 1.0 ? 65504.0f : static_cast<float>(kNear * kFar / (kFar - d * (kFar - kNear)));
+  }
+  img.attributes = attributes;
+  img.matrices = matrices;
+  return img;
+}
+
+std::optional<Image> RenderedFrame::preview() const {
+  if (display.empty()) return std::nullopt;
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.channels = {"R", "G", "B", "A"};
+  img.pixel_type = "uint8";
+  img.pixels.resize(display.size());
+  for (size_t i = 0; i < display.size(); ++i) img.pixels[i] = static_cast<float>(display[i]) / 255.0f;
+  return img;
+}
+
+RenderedFrame Renderer::render(int frame, int samples) {
   const GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
   const TimeOfDay time = s.timeline.at(frame);
@@ -288,11 +403,12 @@ Image Renderer::render(int frame, int samples) {
   const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
   const double seconds = time.seconds;
   const WindState wind = windAt(s.wind, seconds);
-  std::vector<float> color, depth;
+  samples = std::max(samples, 1);
+  if (samples > 1 && !gpu_->accumulation) gpu_->accumulation = std::make_unique<Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
+  std::vector<float> depth;
   size_t triangles = 0, patch_count = 0;
   const auto clock_start = std::chrono::steady_clock::now();
   timing_ = FrameTiming{};
-  const GLuint* stamps = gpu_->stamps;
   // The light and the eye, as both passes read them.
   auto setLight = [&](const Program& program) {
     const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
@@ -301,17 +417,28 @@ Image Renderer::render(int frame, int samples) {
     gl.ProgramUniform3f(program.id(), program.uniform("ambient"), amb.x, amb.y, amb.z);
     gl.ProgramUniform3f(program.id(), program.uniform("camera_position"), cam.x, cam.y, cam.z);
   };
-  for (int sample = 0; sample < std::max(samples, 1); ++sample) {
+  // A full-screen pass reading `source`'s colour into the bound target.
+  auto fullScreen = [&](const Program& program, const Framebuffer& source) {
+    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    gl.UseProgram(program.id());
+    gl.BindTextureUnit(0, source.colorTexture());
+    gl.BindVertexArray(gpu_->empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  };
+  for (int sample = 0; sample < samples; ++sample) {
   // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
   const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
   const glm::mat4 view_projection(p * view);
   const glm::mat4 rotation_projection(p * glm::dmat4(glm::dmat3(view)));
 
+  PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+  // Sky first (with the clear), at the far plane, without depth.
+  clock.begin("sky");
   gpu_->fb->bind();
+  gl.DepthMask(GL_TRUE);  // the clear obeys the mask; full-screen passes leave it off
   gl.ClearColor(0, 0, 0, 1);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  // Sky first, at the far plane, without depth.
-  gl.QueryCounter(stamps[0], GL_TIMESTAMP);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
   const GLuint sp = gpu_->sky->id();
@@ -325,10 +452,9 @@ Image Renderer::render(int frame, int samples) {
   gl.BindTextureUnit(4, gpu_->stars);
   if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
   gpu_->dome.draw();
-  // Terrain. (Each pass is finished before the next timestamp: software GL such as llvmpipe
-  // rasterises at the flush, and the timestamps must see the pass done.)
-  gl.Finish();
-  gl.QueryCounter(stamps[1], GL_TIMESTAMP);
+  clock.end();
+  // Terrain.
+  clock.begin("terrain");
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthMask(GL_TRUE);
   gl.DepthFunc(GL_LESS);
@@ -354,68 +480,77 @@ Image Renderer::render(int frame, int samples) {
     (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
     triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
   }
-  gl.Finish();
-  gl.QueryCounter(stamps[2], GL_TIMESTAMP);
-  gl.Finish();
-  context_.check("frame");
-  GLuint64 ns[3] = {0, 0, 0};
-  for (int q = 0; q < 3; ++q) gl.GetQueryObjectui64v(stamps[q], GL_QUERY_RESULT, &ns[q]);
-  timing_.sky_ms += static_cast<double>(ns[1] - ns[0]) * 1e-6;
-  timing_.terrain_ms += static_cast<double>(ns[2] - ns[1]) * 1e-6;
-
-  const auto read_start = std::chrono::steady_clock::now();
-  std::vector<float> c = gpu_->fb->readColor();
-  if (sample == 0) {
-    color = std::move(c);
-    depth = gpu_->fb->readDepth();
-  } else {
-    for (size_t i = 0; i < color.size(); ++i) color[i] += c[i];
-  }
-  timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
-  }
+  clock.end();
   if (samples > 1) {
-    for (float& v : color) v /= static_cast<float>(samples);
+    clock.begin("accumulate");
+    gpu_->accumulation->bind();
+    if (sample == 0) {
+      gl.ClearColor(0, 0, 0, 0);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+    }
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_ONE, GL_ONE);
+    gl.ProgramUniform1f(gpu_->accumulate->id(), gpu_->accumulate->uniform("weight"), 1.0f / static_cast<float>(samples));
+    fullScreen(*gpu_->accumulate, *gpu_->fb);
+    gl.Disable(GL_BLEND);
+    clock.end();
   }
+  context_.check("frame");
+  clock.addTo(timing_);
+  if (sample == 0) {
+    const auto read_start = std::chrono::steady_clock::now();
+    depth = gpu_->fb->readDepth();
+    timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
+  }
+  }
+  const Framebuffer& result = samples > 1 ? *gpu_->accumulation : *gpu_->fb;
+  RenderedFrame out;
+  if (gpu_->display) {
+    PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+    clock.begin("display");
+    gpu_->display_fb->bind();
+    fullScreen(*gpu_->display, result);
+    clock.end();
+    context_.check("display preview");
+    clock.addTo(timing_);
+  }
+  const auto read_start = std::chrono::steady_clock::now();
+  out.rgba = result.readColor();
+  if (gpu_->display) out.display = gpu_->display_fb->readBytes();
+  timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
+  out.width = s.width;
+  out.height = s.height;
+  out.depth = std::move(depth);
 
-  Image img;
-  img.width = s.width;
-  img.height = s.height;
-  img.channels = {"R", "G", "B", "A", "Z"};
-  img.pixels.resize(img.pixelCount() * 5);
-  for (size_t p = 0; p < img.pixelCount(); ++p) {
-    for (int c = 0; c < 4; ++c) img.pixels[p * 5 + c] = c == 3 ? 1.0f : color[p * 4 + c];
-    const double d = depth[p];
-    // GL depth in [0, 1] back to the distance along the view axis; the sky is "infinitely" far.
-    img.pixels[p * 5 + 4] = d >= 1.0 ? 65504.0f : static_cast<float>(kNear * kFar / (kFar - d * (kFar - kNear)));
-  }
-  img.attributes["frame"] = frame;
-  img.attributes["terrain_patches"] = static_cast<int>(patch_count);
-  img.attributes["samples"] = std::max(samples, 1);
-  img.attributes["terrain_triangles"] = static_cast<int>(triangles);
+  auto& attributes = out.attributes;
+  attributes["frame"] = frame;
+  attributes["terrain_patches"] = static_cast<int>(patch_count);
+  attributes["samples"] = samples;
+  attributes["terrain_triangles"] = static_cast<int>(triangles);
   if (time.utc_seconds) {
-    img.attributes["utc"] = formatUtc(*time.utc_seconds);
+    attributes["utc"] = formatUtc(*time.utc_seconds);
     // Local mean solar time at the observer's longitude.
-    img.attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
+    attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
   } else {
-    img.attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours, 24.0));
+    attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours, 24.0));
   }
-  img.attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
-  img.attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
-  if (!s.clouds.empty()) img.attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
-  img.attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
+  attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
+  attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
+  if (!s.clouds.empty()) attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
+  attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.
   auto rowMajor = [](const glm::dmat4& m) {
-    std::array<float, 16> out{};
+    std::array<float, 16> rows{};
     for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) out[static_cast<size_t>(r * 4 + c)] = static_cast<float>(m[r][c]);
+      for (int c = 0; c < 4; ++c) rows[static_cast<size_t>(r * 4 + c)] = static_cast<float>(m[r][c]);
     }
-    return out;
+    return rows;
   };
-  img.matrices["worldToCamera"] = rowMajor(view);
-  img.matrices["worldToNDC"] = rowMajor(proj * view);
+  out.matrices["worldToCamera"] = rowMajor(view);
+  out.matrices["worldToNDC"] = rowMajor(proj * view);
   timing_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - clock_start).count();
-  return img;
+  return out;
 }
 
 }  // namespace dusk::render

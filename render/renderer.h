@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <map>
+#include <utility>
+#include <vector>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,12 +23,39 @@ namespace dusk::render {
 // The baked files the renderer reads, by asset name (each asset's files in output order).
 using AssetFiles = std::map<std::string, std::vector<std::filesystem::path>>;
 
-// Where a frame's time went, summed over its samples (milliseconds): GL time of each pass from
-// timestamp queries, the read-back, and the whole render() call on the CPU's clock. CPU-side
-// work = total - sky - terrain - readback (LOD selection, uniforms, accumulation, the image).
+// Where a frame's time went, summed over its samples (milliseconds). Each pass has two times: `gl`
+// from GL timestamp queries around it, and `wall` on the CPU's clock from its first GL call until
+// it has finished (glFinish). On a GPU the two differ by the driver's overhead; on software GL
+// (llvmpipe) the wall time is the honest one: llvmpipe shades vertices in the draw calls and
+// clears and rasterises at the flush, which its timestamps do not fully see. CPU-side work is what
+// the frame spends outside the passes and the read-back: LOD selection, uniforms, accumulation,
+// the conversion to the output image.
+struct PassTiming {
+  double gl_ms = 0, wall_ms = 0;
+};
 struct FrameTiming {
-  double sky_ms = 0, terrain_ms = 0, readback_ms = 0, total_ms = 0;
-  double cpuMs() const { return total_ms - sky_ms - terrain_ms - readback_ms; }
+  std::vector<std::pair<std::string, PassTiming>> passes;  // in the order they ran
+  double readback_ms = 0, total_ms = 0;
+  double cpuMs() const;
+  PassTiming& pass(const std::string& name);  // added if new
+  FrameTiming& operator+=(const FrameTiming& other);
+};
+
+// One rendered frame as read back: scene-linear RGBA, the first sample's GL depth and, when the
+// scene asks for previews and OpenColorIO's transform runs on the GPU, the display preview as
+// RGBA8 (otherwise empty: the caller makes it with Preview::apply). The conversion to output
+// images is left to the caller (dusk render's writer threads), off the render loop.
+struct RenderedFrame {
+  int width = 0, height = 0;
+  std::vector<float> rgba, depth;  // row 0 at the top
+  std::vector<uint8_t> display;
+  std::map<std::string, ImageAttribute> attributes;
+  std::map<std::string, std::array<float, 16>> matrices;
+  // R, G, B, A (= 1) and Z (distance along the view axis in metres; the sky 65504), with the
+  // frame's attributes and matrices.
+  Image scene() const;
+  // The preview as 8-bit RGBA (values k / 255), if the renderer made one.
+  std::optional<Image> preview() const;
 };
 
 class Renderer {
@@ -36,9 +65,11 @@ class Renderer {
   ~Renderer();
   // Frame i of the sequence: RGBA (A = 1) and Z, with the frame's metadata as attributes. With
   // `samples` > 1 the colour is the mean of that many renders with sub-pixel jitter (Halton 2, 3
-  // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use); Z comes
-  // from the first, unjittered sample.
-  Image render(int frame, int samples = 1);
+  // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use),
+  // accumulated in an RGBA32F target; Z comes from the first, unjittered sample.
+  RenderedFrame render(int frame, int samples = 1);
+  // Whether render() makes the display previews (OpenColorIO's GPU shader).
+  bool displaysOnGpu() const;
   // The timing of the last render().
   const FrameTiming& timing() const { return timing_; }
 

@@ -5,7 +5,8 @@
 #         scene with peak memory;
 #  diff:  comparison kernels, and dusk diff on two 1920x1080 RGBA half EXRs;
 #  store: scene reading, recipe keys, cache lookups;
-#  render: the default island at 1280x720 on llvmpipe (frame time, overlap of the writer thread).
+#  render: the default island at 1280x720 on llvmpipe, 48 frames: frame time, per-pass GL time
+#          (timestamp queries and wall clock), CPU-side share, overlap of the writer threads.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
@@ -58,16 +59,34 @@ fi
 
 if [[ $what == all || $what == render ]]; then
   "$dusk" --cache "$tmp/cache" bake -q
-  (cd "$tmp" && /usr/bin/time -f "%e s wall, peak memory %M KiB" "$OLDPWD/$dusk" --cache "$tmp/cache" render --frames 0-47x4 --resolution 1280x720 --json --progress never) > "$tmp/render.json" 2> "$tmp/render.time"
+  (cd "$tmp" && /usr/bin/time -f "%e s wall, peak memory %M KiB" "$OLDPWD/$dusk" --cache "$tmp/cache" render --frames 0-47 --resolution 1280x720 --json --progress never) > "$tmp/render.json" 2> "$tmp/render.time"
   python3 - "$tmp/render.json" "$tmp/render.time" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 wall = open(sys.argv[2]).read().strip().splitlines()[-1]
-n, r, s = d["frames"], d["render_seconds"], d["seconds"]
+n, r, q, s = d["frames"], d["render_seconds"], d["sequence_seconds"], d["seconds"]
 print(f"dusk render, default island at 1280x720, {n} frames on {d['gl']}: {1000 * r / n:.0f} ms per frame (target < 1 s), "
       f"{s:.2f} s in all including bake check and set-up; {wall}")
+print(f"  writing overlap: the sequence (first render to last file written) took {q:.2f} s = {q / r:.3f}x the sum of its "
+      f"frame render times {r:.2f} s (target <= 1.05x)")
 t = d["per_frame_ms"]
-print(f"  per frame: GL sky pass {t['gl_sky']:.1f} ms, GL terrain pass {t['gl_terrain']:.1f} ms (timer queries), read-back {t['readback']:.1f} ms, "
+passes = ", ".join(f"{k} {v['gl']:.1f} ms GL / {v['wall']:.1f} ms wall" for k, v in t["passes"].items())
+print(f"  per frame: {passes}; read-back {t['readback']:.1f} ms; "
       f"CPU-side work {t['cpu']:.1f} ms = {100 * t['cpu'] / t['total']:.1f}% of {t['total']:.1f} ms (target < 10%)")
 PY
+  # Peak memory of a 1920x1080 frame; terrain from a 4096² heightmap (0.5 m texels) against the
+  # default 1024² (2 m texels): the same island with 16x the samples, drawn at the same world
+  # detail (LOD stride 8 instead of 2: 4 m quads at level 0).
+  (cd "$tmp" && /usr/bin/time -f "dusk render, one 1920x1080 frame: %e s wall, peak memory %M KiB (target < 1.5 GiB)" \
+    "$OLDPWD/$dusk" --cache "$tmp/cache" render --frames 24 --resolution 1920x1080 -q --progress never)
+  sed -e '/^  island:/,/^  island_normals:/ s/size: 1024 /size: 4096 /' -e '/^  island:/,/^  island_normals:/ s/texel_size: 2.0 /texel_size: 0.5 /' -e 's/stride: 2, grid: 32/stride: 8, grid: 32/' \
+    configs/island.yaml > "$tmp/island4096.yaml"
+  grep -q "size: 4096 " "$tmp/island4096.yaml" && grep -q "stride: 8, grid" "$tmp/island4096.yaml"
+  "$dusk" --cache "$tmp/cache" bake "$tmp/island4096.yaml" -q
+  for scene in configs/island.yaml "$tmp/island4096.yaml"; do
+    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$(realpath "$OLDPWD/$scene" 2>/dev/null || echo "$scene")" --frames 8-40x8 \
+      --resolution 1280x720 --json --progress never) > "$tmp/lod.json"
+    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(f'  terrain {sys.argv[2]}: {1000*d[\"render_seconds\"]/d[\"frames\"]:.0f} ms per frame, terrain pass {d[\"per_frame_ms\"][\"passes\"][\"terrain\"][\"wall\"]:.1f} ms')" \
+      "$tmp/lod.json" "$([[ $scene == configs/island.yaml ]] && echo 1024² || echo 4096²)"
+  done
 fi

@@ -226,9 +226,17 @@ Image readPart(Reader& in, const Imf::Header& header) {
   in.readPixels(dw.min.y, dw.max.y);
   for (auto it = header.begin(); it != header.end(); ++it) {
     std::string name = it.name();
+    const Imf::Attribute& a = it.attribute();
+    // 4x4 float matrices (worldToCamera, worldToNDC, ...) under their own names.
+    if (auto* m = dynamic_cast<const Imf::M44fAttribute*>(&a)) {
+      std::array<float, 16>& out = image.matrices[name];
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) out[static_cast<size_t>(r * 4 + c)] = m->value()[r][c];
+      }
+      continue;
+    }
     if (name.rfind("dusk:", 0) != 0) continue;
     name = name.substr(5);
-    const Imf::Attribute& a = it.attribute();
     if (auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) image.attributes[name] = i->value();
     else if (auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) image.attributes[name] = f->value();
     else image.attributes[name] = attributeText(a);

@@ -2,24 +2,49 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+#include <string_view>
+
 #include "bake/core/error.h"
 
 namespace dusk::render {
 
-Framebuffer::Framebuffer(const GlContext& context, int width, int height, bool full_float)
+namespace {
+
+const char* formatName(GLenum format) {
+  switch (format) {
+    case GL_RGBA16F: return "RGBA16F";
+    case GL_RGBA32F: return "RGBA32F";
+    case GL_RGBA8: return "RGBA8";
+    default: return "unsupported";
+  }
+}
+
+}  // namespace
+
+Framebuffer::Framebuffer(const GlContext& context, int width, int height, GLenum color_format, bool depth)
     : gl_(context.gl()), width_(width), height_(height) {
+  if (std::string_view(formatName(color_format)) == "unsupported") {
+    throw std::invalid_argument(fmt::format("Framebuffer: colour format 0x{:04x}", color_format));
+  }
   gl_.CreateTextures(GL_TEXTURE_2D, 1, &color_);
-  gl_.TextureStorage2D(color_, 1, full_float ? GL_RGBA32F : GL_RGBA16F, width, height);
-  gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth_);
-  gl_.TextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width, height);
+  gl_.TextureStorage2D(color_, 1, color_format, width, height);
+  gl_.TextureParameteri(color_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TextureParameteri(color_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TextureParameteri(color_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TextureParameteri(color_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl_.CreateFramebuffers(1, &fbo_);
   gl_.NamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, color_, 0);
-  gl_.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+  if (depth) {
+    gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth_);
+    gl_.TextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width, height);
+    gl_.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+  }
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
   gl_.NamedFramebufferDrawBuffers(fbo_, 1, buffers);
   GLenum status = gl_.CheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw runtimeError(fmt::format("cannot make a {}x{} {} framebuffer (status 0x{:04x})", width, height, full_float ? "RGBA32F" : "RGBA16F", status));
+    throw runtimeError(fmt::format("cannot make a {}x{} {} framebuffer (status 0x{:04x})", width, height, formatName(color_format), status));
   }
   context.check("framebuffer creation");
 }
@@ -27,7 +52,7 @@ Framebuffer::Framebuffer(const GlContext& context, int width, int height, bool f
 Framebuffer::~Framebuffer() {
   gl_.DeleteFramebuffers(1, &fbo_);
   gl_.DeleteTextures(1, &color_);
-  gl_.DeleteTextures(1, &depth_);
+  if (depth_) gl_.DeleteTextures(1, &depth_);
 }
 
 void Framebuffer::bind() const {
@@ -37,7 +62,8 @@ void Framebuffer::bind() const {
 
 namespace {
 
-std::vector<float> flipRows(std::vector<float> v, int width, int height, int channels) {
+template <typename T>
+std::vector<T> flipRows(std::vector<T> v, int width, int height, int channels) {
   const size_t row = static_cast<size_t>(width) * channels;
   for (int y = 0; y < height / 2; ++y) {
     std::swap_ranges(v.begin() + static_cast<long>(row * y), v.begin() + static_cast<long>(row * (y + 1)),
@@ -55,7 +81,15 @@ std::vector<float> Framebuffer::readColor() const {
   return flipRows(std::move(v), width_, height_, 4);
 }
 
+std::vector<uint8_t> Framebuffer::readBytes() const {
+  std::vector<uint8_t> v(static_cast<size_t>(width_) * height_ * 4);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.GetTextureImage(color_, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(v.size()), v.data());
+  return flipRows(std::move(v), width_, height_, 4);
+}
+
 std::vector<float> Framebuffer::readDepth() const {
+  if (!depth_) throw std::logic_error("Framebuffer::readDepth: no depth attachment");
   std::vector<float> v(static_cast<size_t>(width_) * height_);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.GetTextureImage(depth_, 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());

@@ -1,7 +1,8 @@
-// An off-screen framebuffer: one float colour texture (RGBA16F or RGBA32F) and a 32-bit float
-// depth texture, read back as float RGBA.
+// An off-screen framebuffer: one colour texture (RGBA16F, RGBA32F or RGBA8) and, optionally, a
+// 32-bit float depth texture; read back with row 0 at the top of the image.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "render/gl/context.h"
@@ -10,15 +11,20 @@ namespace dusk::render {
 
 class Framebuffer {
  public:
-  Framebuffer(const GlContext& context, int width, int height, bool full_float = false);
+  // color_format: GL_RGBA16F, GL_RGBA32F or GL_RGBA8 (display-encoded previews).
+  Framebuffer(const GlContext& context, int width, int height, GLenum color_format = GL_RGBA16F, bool depth = true);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
   void bind() const;  // binds it and sets the viewport
   int width() const { return width_; }
   int height() const { return height_; }
-  // RGBA floats, row 0 = the top of the image (GL's bottom row is flipped).
+  GLuint colorTexture() const { return color_; }
+  GLuint depthTexture() const { return depth_; }  // 0 without depth
+  // RGBA floats (any colour format: RGBA8 as 0..1).
   std::vector<float> readColor() const;
+  // RGBA bytes (for RGBA8 targets).
+  std::vector<uint8_t> readBytes() const;
   std::vector<float> readDepth() const;
 
  private:

@@ -52,6 +52,10 @@ namespace dusk::render {
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                                      \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                                \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                                            \
+  X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                                              \
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                          \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                                                  \
+  X(PFNGLFRONTFACEPROC, FrontFace)                                                                  \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                                  \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                                                  \
   X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                                                          \

@@ -17,19 +17,20 @@ namespace dusk::render {
 
 namespace {
 
-std::string readSource(const std::string& name, const std::optional<std::filesystem::path>& dir) {
+std::string readSource(const std::string& name, const std::optional<std::filesystem::path>& dir, const GeneratedSources& generated) {
+  if (auto it = generated.find(name); it != generated.end()) return it->second;
   if (dir) return readFile(*dir / name);
   std::string_view text = embeddedShader(name);
   if (text.empty()) throw runtimeError(fmt::format("no shader {} is built into dusk", name));
   return std::string(text);
 }
 
-void expand(const std::string& name, const std::optional<std::filesystem::path>& dir, ShaderSource& out, std::set<std::string>& seen,
-            std::string& text) {
+void expand(const std::string& name, const std::optional<std::filesystem::path>& dir, const GeneratedSources& generated, ShaderSource& out,
+            std::set<std::string>& seen, std::string& text) {
   const int id = static_cast<int>(out.files.size());
   out.files.push_back(name);
   if (id > 0) text += fmt::format("#line 1 {}\n", id);
-  std::istringstream in(readSource(name, dir));
+  std::istringstream in(readSource(name, dir, generated));
   static const std::regex kInclude(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
   std::string line;
   int number = 0;
@@ -39,7 +40,7 @@ void expand(const std::string& name, const std::optional<std::filesystem::path>&
     std::smatch m;
     if (std::regex_match(line, m, kInclude)) {
       const std::string child = m[1].str();
-      if (seen.insert(child).second) expand(child, dir, out, seen, text);
+      if (seen.insert(child).second) expand(child, dir, generated, out, seen, text);
       text += fmt::format("#line {} {}\n", number + 1, id);
       continue;
     }
@@ -54,11 +55,11 @@ void expand(const std::string& name, const std::optional<std::filesystem::path>&
 
 }  // namespace
 
-ShaderSource loadShader(const std::string& name, const std::optional<std::filesystem::path>& dir) {
+ShaderSource loadShader(const std::string& name, const std::optional<std::filesystem::path>& dir, const GeneratedSources& generated) {
   ShaderSource out;
   std::set<std::string> seen = {name};
   std::string text;
-  expand(name, dir, out, seen, text);
+  expand(name, dir, generated, out, seen, text);
   out.text = std::move(text);
   return out;
 }
@@ -95,8 +96,9 @@ std::string infoLog(GLuint object, GetIv get_iv, GetLog get_log) {
   return log;
 }
 
-GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std::optional<std::filesystem::path>& dir) {
-  ShaderSource src = loadShader(name, dir);
+GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std::optional<std::filesystem::path>& dir,
+               const GeneratedSources& generated) {
+  ShaderSource src = loadShader(name, dir, generated);
   GLuint shader = gl.CreateShader(type);
   const char* text = src.text.c_str();
   gl.ShaderSource(shader, 1, &text, nullptr);
@@ -114,12 +116,12 @@ GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std:
 }  // namespace
 
 Program::Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
-                 const std::optional<std::filesystem::path>& dir)
+                 const std::optional<std::filesystem::path>& dir, const GeneratedSources& generated)
     : gl_(context.gl()) {
-  GLuint vs = compile(gl_, GL_VERTEX_SHADER, vertex, dir);
+  GLuint vs = compile(gl_, GL_VERTEX_SHADER, vertex, dir, generated);
   GLuint fs = 0;
   try {
-    fs = compile(gl_, GL_FRAGMENT_SHADER, fragment, dir);
+    fs = compile(gl_, GL_FRAGMENT_SHADER, fragment, dir, generated);
   } catch (...) {
     gl_.DeleteShader(vs);
     throw;

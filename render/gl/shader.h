@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,13 +17,18 @@
 
 namespace dusk::render {
 
+// Sources made at run time (OpenColorIO's display transform), by the name they are included as;
+// they come before the files under shaders/.
+using GeneratedSources = std::map<std::string, std::string>;
+
 struct ShaderSource {
   std::string text;                // ready for glShaderSource
   std::vector<std::string> files;  // index = GLSL source-string number used in #line
 };
 
 // Reads shaders/<name> (embedded, or from shader_dir) with its includes resolved.
-ShaderSource loadShader(const std::string& name, const std::optional<std::filesystem::path>& shader_dir = {});
+ShaderSource loadShader(const std::string& name, const std::optional<std::filesystem::path>& shader_dir = {},
+                        const GeneratedSources& generated = {});
 // Rewrites "N:L(C)" / "N(L)" source references of a driver log as "file:L".
 std::string mapShaderLog(const std::string& log, const ShaderSource& source);
 
@@ -30,7 +36,7 @@ class Program {
  public:
   // Compiles and links a vertex and a fragment shader (names under shaders/).
   Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
-          const std::optional<std::filesystem::path>& shader_dir = {});
+          const std::optional<std::filesystem::path>& shader_dir = {}, const GeneratedSources& generated = {});
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

@@ -18,6 +18,7 @@ namespace OCIO = OCIO_NAMESPACE;
 
 struct Preview::State {
   OCIO::ConstConfigRcPtr config;
+  OCIO::ConstProcessorRcPtr processor;
   OCIO::ConstCPUProcessorRcPtr cpu;
 };
 
@@ -42,7 +43,8 @@ Preview::Preview(const std::string& view, const std::optional<std::filesystem::p
   t->setDisplay(state_->config->getDefaultDisplay());
   t->setView(view.c_str());
   try {
-    state_->cpu = state_->config->getProcessor(t)->getDefaultCPUProcessor();
+    state_->processor = state_->config->getProcessor(t);
+    state_->cpu = state_->processor->getDefaultCPUProcessor();
   } catch (const OCIO::Exception& e) {
     throw runtimeError(fmt::format("OpenColorIO cannot make the {} preview: {}", view, e.what()));
   }
@@ -81,6 +83,20 @@ Image Preview::apply(const Image& linear) const {
     for (size_t c = 0; c < 3; ++c) out.pixels[p * oc + c] = std::clamp(out.pixels[p * oc + c], 0.0f, 1.0f);
   }
   return out;
+}
+
+std::string Preview::glsl() const {
+  auto desc = OCIO::GpuShaderDesc::CreateShaderDesc();
+  desc->setLanguage(OCIO::GPU_LANGUAGE_GLSL_4_0);
+  desc->setFunctionName("ocioDisplay");
+  desc->setResourcePrefix("ocio_");
+  try {
+    state_->processor->getDefaultGPUProcessor()->extractGpuShaderInfo(desc);
+  } catch (const OCIO::Exception&) {
+    return {};
+  }
+  if (desc->getNumTextures() + desc->getNum3DTextures() + desc->getNumUniforms() > 0) return {};
+  return desc->getShaderText();
 }
 
 }  // namespace dusk::render

@@ -26,6 +26,10 @@ class Preview {
   std::vector<std::string> views() const;
   // R, G, B (and A, kept as is) of a scene-linear image, display-encoded in 0..1.
   Image apply(const Image& scene_linear) const;
+  // The same transform as GLSL 4.0 from OpenColorIO's GPU processor: a function
+  // `vec4 ocioDisplay(vec4 scene_linear)`. Empty when the transform needs LUT textures or dynamic
+  // uniforms (a config with LUT files): the CPU path is then the only one.
+  std::string glsl() const;
 
  private:
   struct State;

@@ -5,5 +5,5 @@ set(cases version help usage_errors config_errors runtime_errors bake_and_cache 
 foreach(c IN LISTS cases)
   add_test(NAME cli.${c} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:dusk> ${PROJECT_SOURCE_DIR} ${c})
   set_tests_properties(cli.${c} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77
-                       ENVIRONMENT "DUSK_TEST_VENV=${CMAKE_BINARY_DIR}/flip-venv;DUSK_TEST_NPM=${CMAKE_BINARY_DIR}/npm-tools")
+                       ENVIRONMENT "DUSK_TEST_VENV=${CMAKE_BINARY_DIR}/flip-venv;DUSK_TEST_NPM=${CMAKE_BINARY_DIR}/npm-tools;DUSK_TEST_REPROJECT=$<TARGET_FILE:dusk_test_reproject>")
 endforeach()

@@ -679,51 +679,55 @@ case_render() {
 # min(|dZ|, 50 m)) must stay smooth: no frame exceeds the median of its neighbours by more than
 # 0.1 m. The same sweep with the geomorph taken out of the shader (--shader-dir) must fail it.
 case_render_lod_popping() {
+  # A slow camera dolly (1.5 m a frame, 700 m from the terrain, 40 frames): between consecutive
+  # frames, each terrain pixel of the later one is reprojected into the earlier one through the
+  # frames' worldToCamera/worldToNDC and Z (tests/tools/reproject.cpp), so the camera's own motion
+  # cancels and what remains is the terrain changing under it. No pair may exceed its neighbours'
+  # median by more than 0.1 m; the same dolly with the geomorph taken out must (the control).
+  [[ -x ${DUSK_TEST_REPROJECT:-} ]] || fail "DUSK_TEST_REPROJECT is not set to tests/tools' dusk_test_reproject"
   sed -n '/^case_render_lod() {/,/^YAML/p' "$SRC/tests/cli/cli_test.sh" | sed '1,2d;$d' > lod_base.yaml
-  sweep() {  # sweep DIR [--shader-dir D]
+  dolly() {  # dolly DIR [--shader-dir D]
     local dir=$1; shift
-    for i in $(seq 0 39); do
-      { cat lod_base.yaml; cat <<YAML
+    { cat lod_base.yaml; cat <<YAML
 render:
   resolution: [240, 160]
-  frames: 1
+  frames: 40
   time: {start: 12.0, end: 12.0}
-  output: $dir/f$i.#.exr
-  terrain: {stride: 1, grid: 8, lod_distance: $(python3 -c "print(40.0 * 1.005 ** $i)")}
+  output: $dir/f.##.exr
+  terrain: {stride: 1, grid: 8, lod_distance: 40.0}
   sky: {}
   camera:
     - {frame: 0, position: [0.0, 220.0, 700.0], look_at: [0.0, 0.0, 0.0], fov: 60.0}
-    - {frame: 1, position: [0.0, 220.0, 700.0], look_at: [0.0, 0.0, 0.0], fov: 60.0}
+    - {frame: 39, position: [0.0, 200.0, 640.0], look_at: [0.0, 0.0, -60.0], fov: 60.0}
 YAML
-      } > sweep.yaml
-      "$DUSK" render sweep.yaml -q "$@" || fail "render $dir frame $i failed"
-    done
+    } > dolly.yaml
+    "$DUSK" render dolly.yaml -q "$@" || fail "dolly render $dir failed"
     for i in $(seq 0 38); do
-      oiiotool $dir/f$i.0.exr --ch Z $dir/f$((i + 1)).0.exr --ch Z --absdiff --clamp:max=50 --printstats 2>&1 |
-        sed -n 's/.*Stats Avg: *\([0-9.eE+-]*\).*/\1/p'
+      "$DUSK_TEST_REPROJECT" $dir/f.$(printf %02d $i).exr $dir/f.$(printf %02d $((i + 1))).exr || fail "reprojection $dir $i failed"
     done > $dir.txt
-    [[ $(wc -l < $dir.txt) == 39 ]] || fail "oiiotool stats missing for $dir"
+    [[ $(wc -l < $dir.txt) == 39 ]] || fail "residuals missing for $dir"
+    python3 -c "import sys; assert all(int(l.split()[1]) > 10000 for l in open('$dir.txt')), 'too few terrain pixels'" || fail "the dolly sees too little terrain"
   }
   cat > jumps.py <<'PY'
 import sys
-v = [float(x) for x in open(sys.argv[1])]
+v = [float(x.split()[0]) for x in open(sys.argv[1])]
 jumps = []
 for i in range(len(v)):
     nb = sorted(v[max(0, i - 3):i] + v[i + 1:i + 4])
     jumps.append(v[i] - nb[len(nb) // 2])
 print("%.4f %d" % (max(jumps), jumps.index(max(jumps))))
 PY
-  sweep morph
+  dolly morph
   read -r jump at < <(python3 jumps.py morph.txt)
   echo "geomorphed: largest jump $jump m at frame $at"
   python3 -c "assert $jump < 0.1" || fail "the terrain pops: frame $at changes $jump m more than its neighbours"
   cp -r "$SRC/shaders" nomorph
   sed -i 's/  w.y = k > 0.0 ? mix(fine, meshHeight(t, 2.0 \* s), k) : fine;/  w.y = h;/' nomorph/terrain.vert
   grep -q '  w.y = h;' nomorph/terrain.vert || fail "could not take the geomorph out of shaders/terrain.vert (the test needs updating)"
-  sweep plain --shader-dir nomorph
+  dolly plain --shader-dir nomorph
   read -r jump at < <(python3 jumps.py plain.txt)
   echo "without geomorphing: largest jump $jump m at frame $at"
-  python3 -c "assert $jump > 0.3" || fail "the test does not see the pops of a terrain without geomorphing ($jump m)"
+  python3 -c "assert $jump > 0.2" || fail "the test does not see the pops of a terrain without geomorphing ($jump m)"
 }
 
 # A UTC timeline with the real sun: the frames' sun is the one `dusk sun` gives for each instant.

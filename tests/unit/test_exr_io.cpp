@@ -26,6 +26,9 @@ Image gradient(int w, int h) {
 TEST(Exr, RoundTripFloatAndAttributes) {
   test::TempDir dir;
   Image img = gradient(17, 9);
+  std::array<float, 16> m{};
+  for (size_t i = 0; i < 16; ++i) m[i] = static_cast<float>(i) * 0.5f - 3.0f;
+  img.matrices["worldToCamera"] = m;
   writeExr(dir / "a.exr", img);
   Image back = readExr(dir / "a.exr");
   EXPECT_EQ(back.width, 17);
@@ -36,6 +39,7 @@ TEST(Exr, RoundTripFloatAndAttributes) {
   EXPECT_EQ(std::get<int>(back.attributes["seed"]), 42);
   EXPECT_EQ(std::get<float>(back.attributes["scale"]), 1.5f);
   EXPECT_EQ(std::get<std::string>(back.attributes["generator"]), "test");
+  EXPECT_EQ(back.matrices, img.matrices);  // standard matrices by name, row-major
 }
 
 TEST(Exr, InspectReportsPartsChannelsCompressionAndDuskAttributes) {

@@ -34,7 +34,7 @@ TEST_P(Gl, RendersIntoFloatFramebuffers) {
   GLuint vao = 0;
   gl.CreateVertexArrays(1, &vao);
   for (bool full : {false, true}) {
-    Framebuffer fb(*ctx, 8, 4, full);
+    Framebuffer fb(*ctx, 8, 4, full ? GL_RGBA32F : GL_RGBA16F);
     fb.bind();
     gl.ClearColor(0, 0, 0, 0);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
