@@ -213,7 +213,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     }
     progress.started(name);
     const auto t0 = std::chrono::steady_clock::now();
-    render::RenderedFrame img = renderer.render(static_cast<int>(f), options.samples);
+    auto on_sample = [&](int k) {
+      if (options.samples > 1) progress.started(fmt::format("{}, sample {}/{}", name, k + 1, options.samples));
+    };
+    render::RenderedFrame img = renderer.render(static_cast<int>(f), options.samples, on_sample);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rendered;
     timing += renderer.timing();

@@ -259,6 +259,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_specular"), spec[0], spec[1], spec[2], spec[3]);
   gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_shininess"), shine[0], shine[1], shine[2], shine[3]);
   gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("blinn"), s.blinn ? 1 : 0);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("heightmap"), 6);
   gl.ProgramUniform2f(tp, gpu_->terrain->uniform("map_size"), static_cast<float>(height.width), static_cast<float>(height.height));
@@ -393,7 +394,7 @@ std::optional<Image> RenderedFrame::preview() const {
   return img;
 }
 
-RenderedFrame Renderer::render(int frame, int samples) {
+RenderedFrame Renderer::render(int frame, int samples, const std::function<void(int)>& on_sample) {
   const GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
   const TimeOfDay time = s.timeline.at(frame);
@@ -427,6 +428,7 @@ RenderedFrame Renderer::render(int frame, int samples) {
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
   };
   for (int sample = 0; sample < samples; ++sample) {
+  if (on_sample) on_sample(sample);
   // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
   const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
   const glm::mat4 view_projection(p * view);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <utility>
 #include <vector>
@@ -67,7 +68,8 @@ class Renderer {
   // `samples` > 1 the colour is the mean of that many renders with sub-pixel jitter (Halton 2, 3
   // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use),
   // accumulated in an RGBA32F target; Z comes from the first, unjittered sample.
-  RenderedFrame render(int frame, int samples = 1);
+  // on_sample(k) is called before sample k (0-based) is rendered: progress reporting.
+  RenderedFrame render(int frame, int samples = 1, const std::function<void(int)>& on_sample = {});
   // Whether render() makes the display previews (OpenColorIO's GPU shader).
   bool displaysOnGpu() const;
   // The timing of the last render().

@@ -2,7 +2,8 @@
 // Terrain shading (report chapter 2): the baked normal map for the surface, material layers
 // blended by height (factor_i = clamp((height - start_i) / blending_i, 0, 1)) with rock on steep
 // slopes, each layer's detail normals bump-mapped with the tangent frame computed here (the
-// report's listing 2.2), and ambient + Lambert diffuse + Phong specular from the sun.
+// report's listing 2.2), and ambient + Lambert diffuse + Phong (or Blinn-Phong) specular from
+// the sun.
 #include "common/color.glsl"
 in vec3 world;
 in vec2 map_uv;
@@ -18,6 +19,7 @@ uniform vec4 layer_start;           // height where grass and snow begin (y, w);
 uniform vec4 layer_blending;
 uniform vec4 layer_specular;        // per layer: intensity
 uniform vec4 layer_shininess;
+uniform bool blinn;                 // half-vector specular, exponent x4 (about Phong's lobe size)
 out vec4 fragment;
 
 vec3 worldNormal(vec3 t) { return normalize(vec3(t.x, t.z, -t.y)); }
@@ -48,7 +50,8 @@ void main() {
   vec3 l = sun_direction;
   float diffuse = max(dot(bumped, l), 0.0);
   vec3 v = normalize(camera_position - world);
-  vec3 r = reflect(-l, bumped);
-  float phong = diffuse > 0.0 ? specular * pow(max(dot(r, v), 0.0), shininess) : 0.0;
-  fragment = vec4(base * (ambient + sun_color * diffuse) + sun_color * phong, 1.0);
+  float lobe = blinn ? pow(max(dot(bumped, normalize(l + v)), 0.0), 4.0 * shininess)
+                     : pow(max(dot(reflect(-l, bumped), v), 0.0), shininess);
+  float highlight = diffuse > 0.0 ? specular * lobe : 0.0;
+  fragment = vec4(base * (ambient + sun_color * diffuse) + sun_color * highlight, 1.0);
 }

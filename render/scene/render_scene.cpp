@@ -123,6 +123,7 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   if (s.grid % 4 != 0) throw terrain.error("grid", fmt::format("expected a multiple of 4 (patches split into quadrants), got {}", s.grid));
   s.lod_distance = terrain.number("lod_distance", 1, 1e7, 300);
   s.material_scale = terrain.number("material_scale", 0.01, 1e5, 24);
+  s.blinn = terrain.choice("specular", {"phong", "blinn"}, "phong") == "blinn";
   terrain.finish();
   ConfigMap sky = r.map("sky");
   s.dome = assetOf(sky, "dome", scene, {"icosphere"}, "sky_dome");

@@ -50,6 +50,7 @@ struct RenderSettings {
   int grid = 32;              // quads per LOD patch side
   double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
   double material_scale = 24;
+  bool blinn = false;  // terrain.specular: blinn (half vector) instead of phong (reflection vector)
   std::string dome, gradient, stars;
   double sky_intensity = 1.0;
   double star_exposure = 300;
