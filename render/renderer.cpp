@@ -15,6 +15,8 @@
 #include "bake/io/draco_io.h"
 #include "bake/io/exr_io.h"
 #include "render/gl/framebuffer.h"
+#include "render/gl/mesh.h"
+#include "render/gl/texture.h"
 #include "render/gl/shader.h"
 #include "render/output/preview.h"
 #include "render/terrain_lod.h"
@@ -57,38 +59,6 @@ namespace {
 
 constexpr double kNear = 0.5, kFar = 20000.0;
 
-// An indexed triangle mesh on the GPU with one vertex attribute (location 0, `components`
-// floats per vertex): the dome's positions, the LOD patch grid's coordinates.
-struct GpuMesh {
-  const GlApi* gl = nullptr;
-  GLuint vao = 0, vertices = 0, indices = 0;
-  GLsizei count = 0;
-  void upload(const GlApi& api, const float* data, size_t floats, int components, const std::vector<uint32_t>& idx) {
-    gl = &api;
-    gl->CreateVertexArrays(1, &vao);
-    gl->CreateBuffers(1, &vertices);
-    gl->NamedBufferData(vertices, static_cast<GLsizeiptr>(floats * sizeof(float)), data, GL_STATIC_DRAW);
-    gl->VertexArrayVertexBuffer(vao, 0, vertices, 0, static_cast<GLsizei>(components * sizeof(float)));
-    gl->VertexArrayAttribFormat(vao, 0, components, GL_FLOAT, GL_FALSE, 0);
-    gl->VertexArrayAttribBinding(vao, 0, 0);
-    gl->EnableVertexArrayAttrib(vao, 0);
-    gl->CreateBuffers(1, &indices);
-    gl->NamedBufferData(indices, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
-    gl->VertexArrayElementBuffer(vao, indices);
-    count = static_cast<GLsizei>(idx.size());
-  }
-  void draw() const {
-    gl->BindVertexArray(vao);
-    gl->DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-  }
-  ~GpuMesh() {
-    if (!gl) return;
-    gl->DeleteVertexArrays(1, &vao);
-    GLuint b[] = {vertices, indices};
-    gl->DeleteBuffers(2, b);
-  }
-};
-
 // The LOD patch grid: (grid + 1)² vertices with integer coordinates, indexed for quads x quads.
 // A patch: `quads` x `quads` quads of a (grid + 1)² vertex grid, vertices (i, j, 0), and a skirt
 // around it: each border vertex once more as (i, j, 1), which terrain.vert lowers, joined to the
@@ -123,32 +93,6 @@ void uploadPatchGrid(GpuMesh& mesh, const GlApi& gl, int grid, int quads) {
     idx.insert(idx.end(), {a, b, first_skirt + next, a, first_skirt + next, first_skirt + k});
   }
   mesh.upload(gl, v.data(), v.size(), 3, idx);
-}
-
-// RGBA float pixels of an image's channels `names` (missing ones: 0, alpha 1).
-std::vector<float> rgba(const Image& img, const std::vector<std::string>& names) {
-  std::vector<float> out(img.pixelCount() * 4);
-  std::vector<std::optional<size_t>> idx;
-  for (const std::string& n : names) idx.push_back(img.channelIndex(n));
-  for (size_t p = 0; p < img.pixelCount(); ++p) {
-    for (size_t c = 0; c < 4; ++c) {
-      out[p * 4 + c] = c < idx.size() && idx[c] ? img.pixels[p * img.channelCount() + *idx[c]] : (c == 3 ? 1.0f : 0.0f);
-    }
-  }
-  return out;
-}
-
-GLuint texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v) {
-  GLuint t = 0;
-  gl.CreateTextures(GL_TEXTURE_2D, 1, &t);
-  gl.TextureStorage2D(t, 1, format, img.width, img.height);
-  std::vector<float> data = rgba(img, channels);
-  gl.TextureSubImage2D(t, 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, data.data());
-  gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_u));
-  gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_v));
-  return t;
 }
 
 const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string& name, size_t index, const char* what) {
@@ -226,25 +170,10 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
                             GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
   // Materials: the four layers as texture arrays (albedo and detail normals), mipmapped.
   std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.materials, 0, "materials"));
-  const int size = layers.at(0).image.width;
-  auto array = [&](const std::vector<std::string>& channels) {
-    GLuint t = 0;
-    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &t);
-    const int levels = 1 + static_cast<int>(std::floor(std::log2(size)));
-    gl.TextureStorage3D(t, levels, GL_RGBA16F, size, size, static_cast<GLsizei>(layers.size()));
-    for (size_t i = 0; i < layers.size(); ++i) {
-      std::vector<float> data = rgba(layers[i].image, channels);
-      gl.TextureSubImage3D(t, 0, 0, 0, static_cast<GLint>(i), size, size, 1, GL_RGBA, GL_FLOAT, data.data());
-    }
-    gl.GenerateTextureMipmap(t);
-    gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    return t;
-  };
-  gpu_->albedo = array({"albedo.R", "albedo.G", "albedo.B"});
-  gpu_->detail = array({"normal.X", "normal.Y", "normal.Z"});
+  std::vector<const Image*> layer_images;
+  for (const io::ExrPart& part : layers) layer_images.push_back(&part.image);
+  gpu_->albedo = textureArray(gl, layer_images, {"albedo.R", "albedo.G", "albedo.B"}, GL_RGBA16F);
+  gpu_->detail = textureArray(gl, layer_images, {"normal.X", "normal.Y", "normal.Z"}, GL_RGBA16F);
   // Layer heights (metres) and specular, from the heightmap's range and the materials' attributes.
   const GLuint tp = gpu_->terrain->id();
   const float hi = height.z.empty() ? 1.0f : std::max(1.0f, *std::max_element(height.z.begin(), height.z.end()));

@@ -66,6 +66,9 @@ namespace dusk::render {
   X(PFNGLVERTEXARRAYATTRIBFORMATPROC, VertexArrayAttribFormat)                                      \
   X(PFNGLVERTEXARRAYATTRIBBINDINGPROC, VertexArrayAttribBinding)                                    \
   X(PFNGLENABLEVERTEXARRAYATTRIBPROC, EnableVertexArrayAttrib)                                      \
+  X(PFNGLVERTEXARRAYBINDINGDIVISORPROC, VertexArrayBindingDivisor)                                  \
+  X(PFNGLPROGRAMUNIFORMMATRIX3FVPROC, ProgramUniformMatrix3fv)                                      \
+  X(PFNGLPROGRAMUNIFORM4FVPROC, ProgramUniform4fv)                                                  \
   X(PFNGLTEXTURESTORAGE3DPROC, TextureStorage3D)                                                    \
   X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                                                  \
   X(PFNGLTEXTURESUBIMAGE3DPROC, TextureSubImage3D)                                                  \
