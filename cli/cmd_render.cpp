@@ -173,7 +173,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
 
   // Bake what the render needs (cached assets are only checked).
   std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
-  if (!s.clouds.empty()) needed.push_back(s.clouds);
+  for (const std::string* optional : {&s.clouds, &s.grass.texture, &s.water.normals}) {
+    if (!optional->empty()) needed.push_back(*optional);
+  }
   const std::vector<size_t> order = bake::bakeOrder(scene, needed);
   bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
   std::vector<bake::StoreEntry> entries;

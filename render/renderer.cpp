@@ -19,6 +19,8 @@
 #include "render/gl/texture.h"
 #include "render/gl/shader.h"
 #include "render/output/preview.h"
+#include "render/scene/grass.h"
+#include "render/scene/water.h"
 #include "render/terrain_lod.h"
 
 namespace dusk::render {
@@ -110,6 +112,9 @@ struct Renderer::Gpu {
   GpuMesh dome, full, quadrant;
   std::unique_ptr<TerrainLod> lod;
   std::unique_ptr<CameraPath> camera;
+  TerrainMaps maps;
+  std::unique_ptr<GrassPass> grass;
+  std::unique_ptr<WaterPass> water;
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
   static constexpr int kMaxPasses = 8;
   GLuint stamps[2 * kMaxPasses] = {};  // timestamps: each pass's start and end
@@ -168,6 +173,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gpu_->stars = texture2D(gl, io::readExr(star_files[1]), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
   gpu_->normals = texture2D(gl, io::readExr(fileOf(assets, s.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
                             GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  gpu_->maps = TerrainMaps{gpu_->heights, gpu_->normals, height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride};
   // Materials: the four layers as texture arrays (albedo and detail normals), mipmapped.
   std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.materials, 0, "materials"));
   std::vector<const Image*> layer_images;
@@ -177,8 +183,9 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   // Layer heights (metres) and specular, from the heightmap's range and the materials' attributes.
   const GLuint tp = gpu_->terrain->id();
   const float hi = height.z.empty() ? 1.0f : std::max(1.0f, *std::max_element(height.z.begin(), height.z.end()));
-  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_start"), 0.0f, 1.5f, 0.0f, 0.8f * hi);
-  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_blending"), 1.0f, 4.0f, 1.0f, std::max(1.0f, 0.08f * hi));
+  const float grass_start = 1.5f, grass_blend = 4.0f, snow_start = 0.8f * hi;
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_start"), 0.0f, grass_start, 0.0f, snow_start);
+  gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_blending"), 1.0f, grass_blend, 1.0f, std::max(1.0f, 0.08f * hi));
   float spec[4] = {0, 0, 0, 0}, shine[4] = {8, 8, 8, 8};
   for (size_t i = 0; i < std::min<size_t>(4, layers.size()); ++i) {
     auto& a = layers[i].image.attributes;
@@ -190,9 +197,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("blinn"), s.blinn ? 1 : 0);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
-  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("heightmap"), 6);
-  gl.ProgramUniform2f(tp, gpu_->terrain->uniform("map_size"), static_cast<float>(height.width), static_cast<float>(height.height));
-  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("texel_size"), height.texel_size);
+  setTerrainUniforms(gl, *gpu_->terrain, gpu_->maps, 6);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("albedo"), 1);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("detail"), 2);
   const GLuint sp = gpu_->sky->id();
@@ -222,6 +227,18 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_scale"), static_cast<float>(s.cloud_scale));
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_cover"), static_cast<float>(s.cloud_cover));
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_softness"), static_cast<float>(s.cloud_softness));
+  }
+  // Grass where the terrain is grass: from halfway into the grass layer's blend to where snow begins.
+  if (!s.grass.texture.empty()) {
+    const Image blades = io::readExr(fileOf(assets, s.grass.texture, 0, "grass"));
+    gpu_->grass = std::make_unique<GrassPass>(context, s.grass, static_cast<uint64_t>(s.wind.seed), blades, gpu_->maps,
+                                              grass_start + 0.5 * grass_blend, snow_start, shader_dir);
+  }
+  if (!s.water.normals.empty()) {
+    std::vector<io::ExrPart> frames = io::readExrParts(fileOf(assets, s.water.normals, 0, "water normals"));
+    std::vector<const Image*> images;
+    for (const io::ExrPart& f : frames) images.push_back(&f.image);
+    gpu_->water = std::make_unique<WaterPass>(context, s.water, images, gpu_->maps, s.width, s.height, shader_dir);
   }
   context.check("renderer set-up");
 }
@@ -339,14 +356,6 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   size_t triangles = 0, patch_count = 0;
   const auto clock_start = std::chrono::steady_clock::now();
   timing_ = FrameTiming{};
-  // The light and the eye, as both passes read them.
-  auto setLight = [&](const Program& program) {
-    const glm::vec3 sd(sun.direction), sc(sun.color), amb(sun.ambient), cam(pose.position);
-    gl.ProgramUniform3f(program.id(), program.uniform("sun_direction"), sd.x, sd.y, sd.z);
-    gl.ProgramUniform3f(program.id(), program.uniform("sun_color"), sc.x, sc.y, sc.z);
-    gl.ProgramUniform3f(program.id(), program.uniform("ambient"), amb.x, amb.y, amb.z);
-    gl.ProgramUniform3f(program.id(), program.uniform("camera_position"), cam.x, cam.y, cam.z);
-  };
   // A full-screen pass reading `source`'s colour into the bound target.
   auto fullScreen = [&](const Program& program, const Framebuffer& source) {
     gl.Disable(GL_DEPTH_TEST);
@@ -356,62 +365,98 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.BindVertexArray(gpu_->empty_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
   };
+  // The LOD follows the real eye in every view (the reflection too).
+  const TerrainLod& lod = *gpu_->lod;
+  const std::vector<LodPatch> patches = lod.select(pose.position);
+  // The sky into the bound target (cleared first), at the far plane, without depth.
+  auto drawSky = [&](const glm::dmat4& v, const glm::dmat4& p) {
+    gl.DepthMask(GL_TRUE);  // the clear obeys the mask; full-screen passes leave it off
+    gl.ClearColor(0, 0, 0, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    const glm::mat4 rotation_projection(p * glm::dmat4(glm::dmat3(v)));
+    const GLuint sp = gpu_->sky->id();
+    gl.UseProgram(sp);
+    gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
+    setLightUniforms(gl, *gpu_->sky, sun, pose.position);
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
+    gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
+                        static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
+    gl.BindTextureUnit(3, gpu_->gradient);
+    gl.BindTextureUnit(4, gpu_->stars);
+    if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
+    gpu_->dome.draw();
+  };
+  // The terrain's patches into the bound target, kept where dot((world, 1), clip) >= 0.
+  auto drawTerrain = [&](const glm::mat4& view_projection, const glm::vec4& clip) {
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_TRUE);
+    gl.DepthFunc(GL_LESS);
+    const GLuint tp = gpu_->terrain->id();
+    gl.UseProgram(tp);
+    gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    gl.ProgramUniform4f(tp, gpu_->terrain->uniform("clip_plane"), clip.x, clip.y, clip.z, clip.w);
+    setLightUniforms(gl, *gpu_->terrain, sun, pose.position);
+    gl.BindTextureUnit(0, gpu_->normals);
+    gl.BindTextureUnit(1, gpu_->albedo);
+    gl.BindTextureUnit(2, gpu_->detail);
+    gl.BindTextureUnit(6, gpu_->heights);
+    const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), level = gpu_->terrain->uniform("level");
+    gl.ProgramUniform1i(tp, gpu_->terrain->uniform("top_level"), lod.levels() - 1);
+    gl.ProgramUniform1f(tp, gpu_->terrain->uniform("lod_distance"), static_cast<float>(lod.range(0)));
+    triangles = 0;
+    patch_count = patches.size();
+    for (const LodPatch& lp : patches) {
+      gl.ProgramUniform2f(tp, origin, static_cast<float>(lp.x), static_cast<float>(lp.z));
+      gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
+      gl.ProgramUniform1i(tp, level, lp.level);
+      (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
+      triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
+    }
+  };
+  PassView pass_view;
+  pass_view.view = view;
+  pass_view.eye = pose.position;
+  pass_view.forward = pose.orientation * glm::dvec3(0.0, 0.0, -1.0);
+  pass_view.seconds = seconds;
+  pass_view.sun = sun;
+  pass_view.wind = wind;
   for (int sample = 0; sample < samples; ++sample) {
   if (on_sample) on_sample(sample);
   // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
   const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
-  const glm::mat4 view_projection(p * view);
-  const glm::mat4 rotation_projection(p * glm::dmat4(glm::dmat3(view)));
-
+  pass_view.projection = p;
   PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
-  // Sky first (with the clear), at the far plane, without depth.
+  if (gpu_->water) {
+    // The scene mirrored about the water plane, above it only (the reflection's handedness flips:
+    // nothing here is culled by winding).
+    clock.begin("reflection");
+    gpu_->water->reflection().bind();
+    const glm::dmat4 mirrored = mirroredView(view, s.water.level);
+    drawSky(mirrored, p);
+    gl.Enable(GL_CLIP_DISTANCE0);
+    drawTerrain(glm::mat4(p * mirrored), glm::vec4(0.0f, 1.0f, 0.0f, -static_cast<float>(s.water.level)));
+    gl.Disable(GL_CLIP_DISTANCE0);
+    clock.end();
+  }
   clock.begin("sky");
   gpu_->fb->bind();
-  gl.DepthMask(GL_TRUE);  // the clear obeys the mask; full-screen passes leave it off
-  gl.ClearColor(0, 0, 0, 1);
-  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.DepthMask(GL_FALSE);
-  const GLuint sp = gpu_->sky->id();
-  gl.UseProgram(sp);
-  gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
-  setLight(*gpu_->sky);
-  gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
-  gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
-                      static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
-  gl.BindTextureUnit(3, gpu_->gradient);
-  gl.BindTextureUnit(4, gpu_->stars);
-  if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
-  gpu_->dome.draw();
+  drawSky(view, p);
   clock.end();
-  // Terrain.
   clock.begin("terrain");
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthMask(GL_TRUE);
-  gl.DepthFunc(GL_LESS);
-  const GLuint tp = gpu_->terrain->id();
-  gl.UseProgram(tp);
-  gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  setLight(*gpu_->terrain);
-  gl.BindTextureUnit(0, gpu_->normals);
-  gl.BindTextureUnit(1, gpu_->albedo);
-  gl.BindTextureUnit(2, gpu_->detail);
-  gl.BindTextureUnit(6, gpu_->heights);
-  const TerrainLod& lod = *gpu_->lod;
-  const std::vector<LodPatch> patches = lod.select(pose.position);
-  const GLint origin = gpu_->terrain->uniform("patch_origin"), quad = gpu_->terrain->uniform("quad_texels"), level = gpu_->terrain->uniform("level");
-  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("top_level"), lod.levels() - 1);
-  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("lod_distance"), static_cast<float>(lod.range(0)));
-  triangles = 0;
-  patch_count = patches.size();
-  for (const LodPatch& lp : patches) {
-    gl.ProgramUniform2f(tp, origin, static_cast<float>(lp.x), static_cast<float>(lp.z));
-    gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
-    gl.ProgramUniform1i(tp, level, lp.level);
-    (lp.quads == lod.grid() ? gpu_->full : gpu_->quadrant).draw();
-    triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
-  }
+  drawTerrain(glm::mat4(p * view), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   clock.end();
+  if (gpu_->grass) {
+    clock.begin("grass");
+    gpu_->grass->draw(pass_view);
+    clock.end();
+  }
+  if (gpu_->water) {
+    clock.begin("water");
+    gpu_->water->draw(pass_view);
+    clock.end();
+  }
   if (samples > 1) {
     clock.begin("accumulate");
     gpu_->accumulation->bind();

@@ -5,6 +5,7 @@
 // report's listing 2.2), and ambient + Lambert diffuse + Phong (or Blinn-Phong) specular from
 // the sun.
 #include "common/color.glsl"
+#include "common/terrain.glsl"
 in vec3 world;
 in vec2 map_uv;
 uniform sampler2D normal_map;       // signed xyz: x east, y north, z up
@@ -21,8 +22,6 @@ uniform vec4 layer_specular;        // per layer: intensity
 uniform vec4 layer_shininess;
 uniform bool blinn;                 // half-vector specular, exponent x4 (about Phong's lobe size)
 out vec4 fragment;
-
-vec3 worldNormal(vec3 t) { return normalize(vec3(t.x, t.z, -t.y)); }
 
 void main() {
   vec3 n = worldNormal(texture(normal_map, map_uv).xyz);

@@ -7,10 +7,8 @@
 // patch's level), and the height blends from the level-m mesh's height there to the level-(m+1)
 // mesh's over the band's last 30%. So when a patch is replaced by its four children (or they by
 // it), the shared vertices keep their heights and the new ones start on the old surface: no pop.
+#include "common/terrain.glsl"
 layout(location = 0) in vec3 grid;  // vertex coordinates in the patch, in quads; z = 1: skirt
-uniform sampler2D heightmap;         // metres, one texel per sample
-uniform vec2 map_size;               // texels
-uniform float texel_size;            // metres
 uniform vec2 patch_origin;           // texels
 uniform float quad_texels;           // texels per quad at this patch's level
 uniform int level;                   // this patch's level
@@ -18,25 +16,15 @@ uniform int top_level;               // the coarsest level
 uniform float lod_distance;          // range(m) = lod_distance · 2^m metres
 uniform vec3 camera_position;
 uniform mat4 view_projection;
+uniform vec4 clip_plane;             // kept where dot((world, 1), clip_plane) >= 0 (the water's reflection)
 out vec3 world;
 out vec2 map_uv;
-
-float heightAt(vec2 t) { return texelFetch(heightmap, clamp(ivec2(t), ivec2(0), ivec2(map_size) - 1), 0).r; }
-
-// The height of the mesh with quads of s texels at texel position t: the heightmap at the cell's
-// corners over its two triangles (split (0,1)-(1,0), as the index buffer).
-float meshHeight(vec2 t, float s) {
-  vec2 c = floor(t / s) * s;
-  vec2 f = (t - c) / s;
-  float h00 = heightAt(c), h10 = heightAt(c + vec2(s, 0.0)), h01 = heightAt(c + vec2(0.0, s)), h11 = heightAt(c + vec2(s));
-  if (f.x + f.y <= 1.0) return h00 + f.x * (h10 - h00) + f.y * (h01 - h00);
-  return h11 + (1.0 - f.x) * (h01 - h11) + (1.0 - f.y) * (h10 - h11);
-}
 
 void main() {
   vec2 t = min(patch_origin + grid.xy * quad_texels, map_size - 1.0);
   float h = heightAt(t);
-  vec3 w = vec3((t.x - 0.5 * (map_size.x - 1.0)) * texel_size, h, (t.y - 0.5 * (map_size.y - 1.0)) * texel_size);
+  vec2 xz = worldOf(t);
+  vec3 w = vec3(xz.x, h, xz.y);
   float d = distance(camera_position, w);
   int m = level;
   float range = lod_distance * exp2(float(m));
@@ -54,5 +42,6 @@ void main() {
   if (grid.z > 0.5 && !near_edge) w.y -= quad_texels * texel_size;
   world = w;
   map_uv = (t + 0.5) / map_size;
+  gl_ClipDistance[0] = dot(vec4(w, 1.0), clip_plane);
   gl_Position = view_projection * vec4(w, 1.0);
 }

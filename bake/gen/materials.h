@@ -46,8 +46,8 @@ struct GrassParams {
   int height = 256;
   int variants = 4;
   int blades = 12;
-  std::array<float, 3> base_color{0.05f, 0.12f, 0.02f};
-  std::array<float, 3> tip_color{0.35f, 0.55f, 0.12f};
+  std::array<float, 3> base_color{0.035f, 0.09f, 0.015f};  // about the terrain grass layer's albedo, darker at the root
+  std::array<float, 3> tip_color{0.15f, 0.30f, 0.06f};
 };
 Image grassBlades(const GrassParams& p);
 

@@ -138,16 +138,62 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
     s.cloud_cover = sky.number("cloud_cover", 0, 1, s.cloud_cover);
     s.cloud_softness = sky.number("cloud_softness", 0.001, 1, s.cloud_softness);
     s.cloud_period = sky.number("cloud_period", 1, 1e9, s.cloud_period);
-    s.wind.seed = static_cast<uint64_t>(scene.seed);
-    if (auto wind = sky.optionalMap("wind")) {
-      s.wind.speed = wind->number("speed", 0, 1, s.wind.speed);
-      s.wind.period = wind->number("period", 1, 1e7, s.wind.period);
-      s.wind.spread = wind->number("spread", 0, 180, s.wind.spread);
-      s.wind.start_angle = wind->number("direction", -360, 360, s.wind.start_angle);
-      wind->finish();
-    }
+  }
+  s.wind.seed = static_cast<uint64_t>(scene.seed);
+  if (auto wind = sky.optionalMap("wind")) {
+    s.wind.speed = wind->number("speed", 0, 1, s.wind.speed);
+    s.wind.period = wind->number("period", 1, 1e7, s.wind.period);
+    s.wind.spread = wind->number("spread", 0, 180, s.wind.spread);
+    s.wind.start_angle = wind->number("direction", -360, 360, s.wind.start_angle);
+    wind->finish();
   }
   sky.finish();
+  if (auto grass = r.optionalMap("grass")) {
+    GrassSettings& g = s.grass;
+    g.texture = assetOf(*grass, "texture", scene, {"grass_blades"}, "grass");
+    g.quads = static_cast<int>(grass->integer("quads", 1, 16, g.quads));
+    g.box = grass->number("box", 1, 10000, g.box);
+    g.density = grass->number("density", 0, 1000, g.density);
+    if (static_cast<double>(g.count()) > 4e6) {
+      throw grass->error("density", fmt::format("{} objects per m² in a {} m box make {:.0f} objects; at most 4000000", g.density, g.box,
+                                                g.density * g.box * g.box));
+    }
+    g.width = grass->number("width", 0.01, 100, g.width);
+    g.height = grass->number("height", 0.01, 100, g.height);
+    g.height_variation = grass->number("height_variation", 0, 0.95, g.height_variation);
+    g.color_variation = grass->number("color_variation", 0, 0.95, g.color_variation);
+    g.alpha_threshold = grass->number("alpha_threshold", 0.001, 1, g.alpha_threshold);
+    if (grass->has("min_height")) g.min_height = grass->number("min_height", -1e5, 1e5);
+    if (grass->has("max_height")) g.max_height = grass->number("max_height", -1e5, 1e5);
+    if (g.min_height && g.max_height && *g.max_height <= *g.min_height) {
+      throw grass->error("max_height", fmt::format("{} m is not above min_height {} m", *g.max_height, *g.min_height));
+    }
+    g.max_slope = grass->number("max_slope", 0, 90, g.max_slope);
+    g.fade = grass->number("fade", 0, 1, g.fade);
+    g.sway = grass->number("sway", 0, 100, g.sway);
+    g.frequency = grass->number("frequency", 0, 100, g.frequency);
+    g.gust = grass->number("gust", 0, 100, g.gust);
+    g.gust_speed = grass->number("gust_speed", 0, 1000, g.gust_speed);
+    g.gust_length = grass->number("gust_length", 0.1, 1e5, g.gust_length);
+    grass->finish();
+  }
+  if (auto water = r.optionalMap("water")) {
+    WaterSettings& w = s.water;
+    w.normals = assetOf(*water, "normals", scene, {"water_normals"}, "water");
+    w.level = water->number("level", -1e5, 1e5, w.level);
+    w.reflection = water->number("reflection", 0.05, 1, w.reflection);
+    w.scale = water->number("scale", 0.01, 1e5, w.scale);
+    w.period = water->number("period", 0.01, 1e7, w.period);
+    w.drift = water->number("drift", 0, 1000, w.drift);
+    w.strength = water->number("strength", 0, 100, w.strength);
+    w.distortion = water->number("distortion", 0, 1, w.distortion);
+    if (water->has("deep_color")) w.deep_color = vec3(*water, "deep_color", 0, 1e3);
+    if (water->has("shallow_color")) w.shallow_color = vec3(*water, "shallow_color", 0, 1e3);
+    w.shallow_depth = water->number("shallow_depth", 0.01, 1e5, w.shallow_depth);
+    w.shore_fade = water->number("shore_fade", 0.001, 1e5, w.shore_fade);
+    w.glint = water->number("glint", 0, 1e6, w.glint);
+    water->finish();
+  }
   std::vector<CameraKey> keys;
   for (const ConfigMap& k : r.maps("camera")) {
     CameraKey ck;

@@ -33,6 +33,8 @@
 #include "bake/core/frames.h"
 #include "bake/store/scene.h"
 #include "render/scene/animation.h"
+#include "render/scene/grass.h"
+#include "render/scene/water.h"
 #include "render/sun.h"
 
 namespace dusk::render {
@@ -59,7 +61,9 @@ struct RenderSettings {
   // moved by the report's wind model (seeded by the scene seed).
   std::string clouds;  // empty: no clouds
   double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
-  WindParams wind;
+  WindParams wind;  // the clouds' drift, the grass's waving and the water's scrolling
+  GrassSettings grass;  // grass.texture empty: none
+  WaterSettings water;  // water.normals empty: none
   std::vector<CameraKey> camera;  // time = frame number
 };
 

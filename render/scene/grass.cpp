@@ -1,0 +1,122 @@
+// Grass placement and drawing; see grass.h. Report chapter 3; R. Fernando (ed.), GPU Gems (2004),
+// chapter 7, "Rendering Countless Blades of Waving Grass" (star objects, local chaos).
+#include "render/scene/grass.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "bake/core/error.h"
+#include "bake/noise/random.h"
+#include "render/gl/texture.h"
+
+namespace dusk::render {
+
+glm::dvec2 grassBoxCenter(const glm::dvec3& eye, const glm::dvec3& forward, double box) {
+  const glm::dvec2 f(forward.x, forward.z);
+  const double len = glm::length(f);
+  if (len < 1e-9) return {eye.x, eye.z};
+  return glm::dvec2(eye.x, eye.z) + 0.5 * box * f / len;
+}
+
+glm::dvec2 grassWrap(const glm::dvec2& base, const glm::dvec2& center, double box) {
+  return base + box * glm::ceil((center - base) / box - 0.5);
+}
+
+std::vector<GrassObject> grassObjects(uint64_t seed, int count, double box, int variants, double height_variation, double color_variation) {
+  std::vector<GrassObject> out;
+  out.reserve(static_cast<size_t>(count));
+  noise::Rng rng(noise::hash(seed, 0x6a55));
+  for (int i = 0; i < count; ++i) {
+    GrassObject o{};
+    o.base = glm::vec2(static_cast<float>(rng.uniformDouble() * box), static_cast<float>(rng.uniformDouble() * box));
+    o.angle = rng.uniform() * 6.2831853f;
+    o.border_fade = rng.uniform();
+    o.variant = static_cast<float>(rng.below(static_cast<uint64_t>(std::max(variants, 1))));
+    o.height_scale = 1.0f + static_cast<float>(height_variation) * (2.0f * rng.uniform() - 1.0f);
+    o.tint = 1.0f + static_cast<float>(color_variation) * (2.0f * rng.uniform() - 1.0f);
+    out.push_back(o);
+  }
+  return out;
+}
+
+namespace {
+
+// One star object: `quads` quads of unit width and height turned by 180° / quads around y, each
+// vertex (x, v, z, u): v = 0 at the root, 1 at the tip; u across the quad.
+void uploadStar(GpuMesh& mesh, const GlApi& gl, int quads) {
+  std::vector<float> v;
+  std::vector<uint32_t> idx;
+  for (int q = 0; q < quads; ++q) {
+    const double a = 3.14159265358979 * q / quads;
+    const float cx = static_cast<float>(std::cos(a)), cz = static_cast<float>(std::sin(a));
+    const uint32_t first = static_cast<uint32_t>(v.size() / 4);
+    for (int corner = 0; corner < 4; ++corner) {
+      const float u = (corner == 1 || corner == 2) ? 1.0f : 0.0f, up = corner >= 2 ? 1.0f : 0.0f;
+      v.insert(v.end(), {(u - 0.5f) * cx, up, (u - 0.5f) * cz, u});
+    }
+    idx.insert(idx.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+  }
+  mesh.upload(gl, v.data(), v.size(), 4, idx);
+}
+
+}  // namespace
+
+GrassPass::GrassPass(const GlContext& context, const GrassSettings& s, uint64_t seed, const Image& texture, const TerrainMaps& maps,
+                     double default_min_height, double default_max_height, const std::optional<std::filesystem::path>& shader_dir)
+    : gl_(context.gl()), settings_(s), maps_(maps), program_(context, "grass.vert", "grass.frag", shader_dir) {
+  int variants = 1;
+  if (auto it = texture.attributes.find("variants"); it != texture.attributes.end() && std::holds_alternative<int>(it->second)) {
+    variants = std::max(1, std::get<int>(it->second));
+  }
+  count_ = s.count();
+  const std::vector<GrassObject> objects = grassObjects(seed, count_, s.box, variants, s.height_variation, s.color_variation);
+  std::vector<float> instances;
+  instances.reserve(objects.size() * 8);
+  for (const GrassObject& o : objects) {
+    instances.insert(instances.end(), {o.base.x, o.base.y, o.angle, o.border_fade, o.variant, o.height_scale, o.tint, 0.0f});
+  }
+  uploadStar(star_, gl_, s.quads);
+  star_.uploadInstances(instances, 2);
+  blades_ = texture2D(gl_, texture, {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, true);
+  const GLuint p = program_.id();
+  setTerrainUniforms(gl_, program_, maps, 6);
+  gl_.ProgramUniform1i(p, program_.uniform("normal_map"), 0);
+  gl_.ProgramUniform1i(p, program_.uniform("blades"), 7);
+  gl_.ProgramUniform1f(p, program_.uniform("variants"), static_cast<float>(variants));
+  gl_.ProgramUniform1f(p, program_.uniform("box"), static_cast<float>(s.box));
+  gl_.ProgramUniform2f(p, program_.uniform("blade_size"), static_cast<float>(s.width), static_cast<float>(s.height));
+  gl_.ProgramUniform2f(p, program_.uniform("height_band"), static_cast<float>(s.min_height.value_or(default_min_height)),
+                       static_cast<float>(s.max_height.value_or(default_max_height)));
+  gl_.ProgramUniform1f(p, program_.uniform("min_normal_y"), static_cast<float>(std::cos(glm::radians(s.max_slope))));
+  gl_.ProgramUniform1f(p, program_.uniform("fade_band"), static_cast<float>(std::max(1e-3, s.fade * 0.5 * s.box)));
+  gl_.ProgramUniform1f(p, program_.uniform("alpha_threshold"), static_cast<float>(s.alpha_threshold));
+  gl_.ProgramUniform3f(p, program_.uniform("waving"), static_cast<float>(s.sway), static_cast<float>(s.gust), static_cast<float>(s.gust_length));
+  context.check("grass set-up");
+}
+
+GrassPass::~GrassPass() { gl_.DeleteTextures(1, &blades_); }
+
+void GrassPass::draw(const PassView& view) {
+  const GLuint p = program_.id();
+  gl_.UseProgram(p);
+  const glm::mat4 vp = view.viewProjection();
+  gl_.ProgramUniformMatrix4fv(p, program_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
+  setLightUniforms(gl_, program_, view.sun, view.eye);
+  const glm::dvec2 c = grassBoxCenter(view.eye, view.forward, settings_.box);
+  gl_.ProgramUniform2f(p, program_.uniform("box_center"), static_cast<float>(c.x), static_cast<float>(c.y));
+  gl_.ProgramUniform2f(p, program_.uniform("wind_direction"), static_cast<float>(view.wind.direction.x), static_cast<float>(view.wind.direction.y));
+  // The time as the two phases it drives, in cycles (computed in double: no float drift over long
+  // sequences): the sway's cosine and the gust fronts' travel.
+  const double wave = view.seconds * settings_.frequency, gust = view.seconds * settings_.gust_speed / settings_.gust_length;
+  gl_.ProgramUniform2f(p, program_.uniform("phases"), static_cast<float>(wave - std::floor(wave)), static_cast<float>(gust - std::floor(gust)));
+  gl_.BindTextureUnit(0, maps_.normals);
+  gl_.BindTextureUnit(6, maps_.heights);
+  gl_.BindTextureUnit(7, blades_);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_TRUE);
+  star_.drawInstanced(count_);
+}
+
+}  // namespace dusk::render
