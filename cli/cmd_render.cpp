@@ -33,7 +33,8 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--gl", o.gl, "GL backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   cmd->add_option("--shader-dir", o.shader_dir, "read the shaders from this directory instead of the built-in ones");
   cmd->add_flag("--resume", o.resume, "skip frames whose outputs exist and read completely");
-  cmd->add_option("--samples", o.samples, "renders per frame, averaged (sub-pixel jitter: anti-aliasing)")->check(CLI::Range(1, 256));
+  cmd->add_option("--samples", o.samples, "renders per frame, averaged (sub-pixel jitter: anti-aliasing); default: the scene's render.samples")
+      ->check(CLI::Range(1, 256));
 }
 
 namespace {
@@ -162,6 +163,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     s.height = std::stoi(m[2].str());
     if (s.width < 16 || s.height < 16) throw usageError("--resolution: at least 16x16");
   }
+  const int samples = options.samples > 0 ? options.samples : s.samples;
   std::vector<long> frames;
   if (options.frames.empty()) {
     for (int f = 0; f < s.timeline.frames(); ++f) frames.push_back(f);
@@ -216,9 +218,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     progress.started(name);
     const auto t0 = std::chrono::steady_clock::now();
     auto on_sample = [&](int k) {
-      if (options.samples > 1) progress.started(fmt::format("{}, sample {}/{}", name, k + 1, options.samples));
+      if (samples > 1) progress.started(fmt::format("{}, sample {}/{}", name, k + 1, samples));
     };
-    render::RenderedFrame img = renderer.render(static_cast<int>(f), options.samples, on_sample);
+    render::RenderedFrame img = renderer.render(static_cast<int>(f), samples, on_sample);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rendered;
     timing += renderer.timing();

@@ -47,7 +47,7 @@ struct RenderOptions {
   std::string gl = "osmesa";
   std::optional<std::filesystem::path> shader_dir;
   bool resume = false;
-  int samples = 1;
+  int samples = 0;  // 0: the scene's render.samples
 };
 void addRenderCommand(CLI::App& app, RenderOptions& options);
 int runRender(const GlobalOptions& global, const RenderOptions& options);

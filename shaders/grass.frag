@@ -19,7 +19,7 @@ void main() {
   vec3 albedo = tint * c.rgb / c.a;
   vec3 v = normalize(camera_position - world);
   float diffuse = max(dot(normal, sun_direction), 0.0);
-  float through = 0.6 * pow(max(dot(-v, sun_direction), 0.0), 3.0) * smoothstep(-0.05, 0.1, sun_direction.y);
+  float through = 1.6 * pow(max(dot(-v, sun_direction), 0.0), 4.0) * smoothstep(-0.03, 0.06, sun_direction.y);
   // Darker toward the roots (the blades shade each other).
   float occlusion = mix(0.55, 1.0, 1.0 - uv.y);
   fragment = vec4(albedo * (occlusion * ambient + sun_color * (diffuse + through)), 1.0);

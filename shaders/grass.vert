@@ -8,6 +8,7 @@ layout(location = 2) in vec4 look;    // variant, height scale, tint, unused
 uniform sampler2D normal_map;
 uniform mat4 view_projection;
 uniform vec2 box_center;              // metres (x, z)
+uniform vec2 box_forward;             // the horizontal view direction (unit; 0 looking straight down)
 uniform float box;                    // metres
 uniform float mesh_stride;            // texels per quad of the finest terrain level
 uniform vec2 blade_size;              // width, height (metres)
@@ -30,9 +31,16 @@ void main() {
   vec3 n = worldNormal(textureLod(normal_map, (tc + 0.5) / map_size, 0.0).xyz);
   float hc = meshHeight(tc, mesh_stride);
   // Toward the border each object shrinks away, from its own random start within the fade band:
-  // the grass thins and lowers into the terrain, no edge.
-  vec2 edge = 0.5 * box - abs(center - box_center);
-  float fade = clamp((min(edge.x, edge.y) - place.w * fade_band) / (0.5 * fade_band), 0.0, 1.0);
+  // the grass thins and lowers into the terrain, no edge. The box's back border runs through (or
+  // near) the eye and is never seen: along an axis the view follows, its band narrows to nothing.
+  float fade = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    float s = box_forward[k] < 0.0 ? -1.0 : 1.0;
+    float front = (box_center[k] + s * 0.5 * box - center[k]) * s, back = (center[k] - box_center[k] + s * 0.5 * box) * s;
+    float back_band = fade_band * (1.0 - abs(box_forward[k]));
+    fade = min(fade, clamp((front - place.w * fade_band) / (0.5 * fade_band), 0.0, 1.0));
+    if (back_band > 1e-3) fade = min(fade, clamp((back - place.w * back_band) / (0.5 * back_band), 0.0, 1.0));
+  }
   bool keep = onMap(tc) && hc > height_band.x && hc < height_band.y && n.y > min_normal_y && fade > 0.0;
   if (!keep) {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // collapsed: outside the clip volume

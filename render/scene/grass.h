@@ -11,7 +11,8 @@
 // shader, so grass and terrain are lit alike; objects whose centre is outside the height band,
 // on a slope steeper than max_slope or off the map collapse (are not drawn). Near the box border
 // objects shrink away, each from its own random distance within the fade band, so the grass thins
-// and lowers into the terrain and the border never shows as an edge.
+// and lowers into the terrain and the border never shows as an edge (the back border, through or
+// near the eye and out of view, fades less the more the view follows its axis).
 //
 // Waving: the top vertices move along the wind direction (the clouds' wind model) by
 // sway · (0.35 + 0.65 cos(2π f t + φ)), φ from the object's centre (the report's "local chaos"),

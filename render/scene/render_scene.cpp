@@ -49,6 +49,7 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   if (res[0] != std::floor(res[0]) || res[1] != std::floor(res[1])) throw r.error("resolution", "expected whole pixels");
   s.width = static_cast<int>(res[0]);
   s.height = static_cast<int>(res[1]);
+  s.samples = static_cast<int>(r.integer("samples", 1, 256, 1));
   bool utc = false;
   {
     const std::optional<ConfigMap> t = r.optionalMap("time");

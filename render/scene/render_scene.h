@@ -41,6 +41,7 @@ namespace dusk::render {
 
 struct RenderSettings {
   int width = 960, height = 540;
+  int samples = 1;  // renders per frame, averaged (--samples overrides)
   Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;
   std::optional<FramePattern> preview;

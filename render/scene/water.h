@@ -36,7 +36,7 @@ struct WaterSettings {
   double distortion = 0.04;   // the reflection's offset by the normals (fraction of the screen)
   glm::dvec3 deep_color{0.006, 0.03, 0.045}, shallow_color{0.04, 0.16, 0.14};
   double shallow_depth = 3;   // metres: the tint's depth scale
-  double shore_fade = 0.8;    // metres of depth over which the shoreline fades in
+  double shore_fade = 1.5;    // metres of depth over which the shoreline fades in
   double glint = 80;          // the sun glint's intensity
 };
 
