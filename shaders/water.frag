@@ -64,9 +64,12 @@ void main() {
   vec3 body = mix(shallow_color, deep_color, 1.0 - exp(-depth / depth_scales.x));
   vec3 lit_body = body * (ambient + sun_color * max(sun_direction.y, 0.0));
   vec3 color = mix(lit_body, reflected, fresnel);
-  // The sun's glint: a tight lobe around the mirror direction, in the sun's colour.
+  // The sun's glint off the wave facets: a tight lobe around the mirror direction, in the sun's
+  // colour. It fades with distance as the waves' slopes average out toward the horizon, where the
+  // reflection (the mirrored sun and its glow) takes over: no bright band along the horizon.
   float spec = pow(max(dot(reflect(dir, n), sun_direction), 0.0), 900.0);
-  color += glint * spec * sun_color * fresnel * step(0.0, sun_direction.y + 0.02);
+  float distant = t / 2000.0;
+  color += glint * spec * sun_color * fresnel * step(0.0, sun_direction.y + 0.02) / (1.0 + distant * distant);
   float alpha = smoothstep(0.0, depth_scales.y, depth);
   fragment = vec4(color, alpha);
 }
