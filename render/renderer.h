@@ -3,7 +3,8 @@
 // as a grid, normal map, material layers) for one time of day and camera pose, into a float
 // framebuffer read back as scene-linear RGBA plus Z (distance along the view axis, metres).
 //
-// Not yet: grass, water, camera effects.
+// With grass (render/scene/grass.h) and water (render/scene/water.h: a reflection pass first).
+// Not yet: motion blur, depth of field, the post stack.
 #pragma once
 
 #include <filesystem>

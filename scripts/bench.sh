@@ -5,8 +5,10 @@
 #         scene with peak memory;
 #  diff:  comparison kernels, and dusk diff on two 1920x1080 RGBA half EXRs;
 #  store: scene reading, recipe keys, cache lookups;
-#  render: the default island at 1280x720 on llvmpipe, 48 frames: frame time, per-pass GL time
-#          (timestamp queries and wall clock), CPU-side share, overlap of the writer threads.
+#  render: the default island (grass and water on) at 1280x720 on llvmpipe, 48 frames: frame time,
+#          per-pass GL time (timestamp queries and wall clock), CPU-side share, overlap of the
+#          writer threads; peak memory at 1920x1080; 4096² vs 1024² terrain; the grass density
+#          and reflection resolution knobs against their pass times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
@@ -88,5 +90,13 @@ PY
       --resolution 1280x720 --json --progress never) > "$tmp/lod.json"
     python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(f'  terrain {sys.argv[2]}: {1000*d[\"render_seconds\"]/d[\"frames\"]:.0f} ms per frame, terrain pass {d[\"per_frame_ms\"][\"passes\"][\"terrain\"][\"wall\"]:.1f} ms')" \
       "$tmp/lod.json" "$([[ $scene == configs/island.yaml ]] && echo 1024² || echo 4096²)"
+  done
+  # The knobs: grass density and the water's reflection resolution, against their pass times.
+  for knob in "density: 2.5" "density: 5.0" "density: 10.0" "reflection: 0.25" "reflection: 0.5" "reflection: 1.0"; do
+    key=${knob%%:*}
+    sed -e "s/density: 5.0/density: ${knob#density: }/" configs/island.yaml > "$tmp/knob.yaml"
+    [[ $key == reflection ]] && sed -e "s/reflection: 0.5/reflection: ${knob#reflection: }/" configs/island.yaml > "$tmp/knob.yaml"
+    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$tmp/knob.yaml" --frames 8-40x8 --resolution 1280x720 --json --progress never) > "$tmp/knob.json"
+    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); p=d['per_frame_ms']['passes']; print(f'  {sys.argv[2]:>16}: grass {p[\"grass\"][\"wall\"]:.1f} ms, reflection {p[\"reflection\"][\"wall\"]:.1f} ms, water {p[\"water\"][\"wall\"]:.1f} ms, frame {d[\"per_frame_ms\"][\"total\"]:.0f} ms (target with both on < 1.6 s)')" "$tmp/knob.json" "$knob"
   done
 fi

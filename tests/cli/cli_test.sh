@@ -768,6 +768,14 @@ YAML
   run 0 render bare.yaml -q --frames 0
   run 0 diff none/b.0.exr bare/b.0.exr --fail 0 --failpercent 0 --hardfail 0
   run 3 diff back/b.0.exr bare/b.0.exr --channels R,G,B
+  # No slope is flat enough for max_slope 0: collapsed everywhere too.
+  sed 's/  grass: {}/  grass: {max_slope: 0.0}/' back.yaml | sed 's|back/b|flat/b|' > flat.yaml
+  run 0 render flat.yaml -q --frames 0
+  run 0 diff flat/b.0.exr bare/b.0.exr --fail 0 --failpercent 0 --hardfail 0
+  # quads: 1 (single quads instead of stars) is other grass.
+  sed 's/  grass: {}/  grass: {quads: 1}/' back.yaml | sed 's|back/b|single/b|' > single.yaml
+  run 0 render single.yaml -q --frames 0
+  run 3 diff single/b.0.exr back/b.0.exr --channels R,G,B
   # Shimmer: a static camera over swaying grass, 0.03 s a frame. Pixels that jump by more than
   # 0.1 between frames (blades popping in and out of pixels) stay under 0.6% with 8 samples a
   # frame; with 1 sample (the control) there are at least twice as many.
