@@ -21,6 +21,7 @@
 #include "render/output/preview.h"
 #include "render/scene/grass.h"
 #include "render/scene/water.h"
+#include "render/sequence/samples.h"
 #include "render/terrain_lod.h"
 
 namespace dusk::render {
@@ -249,26 +250,6 @@ bool Renderer::displaysOnGpu() const { return gpu_->display != nullptr; }
 
 namespace {
 
-// Element i of the Halton sequence in base b, in [0, 1).
-double halton(int i, int b) {
-  double f = 1, r = 0;
-  for (; i > 0; i /= b) {
-    f /= b;
-    r += f * (i % b);
-  }
-  return r;
-}
-
-// The projection moved by (dx, dy) pixels: NDC x += 2 dx / width, y += 2 dy / height.
-glm::dmat4 jittered(glm::dmat4 p, double dx, double dy, int width, int height) {
-  const double ox = 2.0 * dx / width, oy = 2.0 * dy / height;
-  for (int c = 0; c < 4; ++c) {
-    p[c][0] += ox * p[c][3];
-    p[c][1] += oy * p[c][3];
-  }
-  return p;
-}
-
 // Times the passes of one sample: at a pass's start a GL timestamp and the CPU clock; at its end
 // glFinish (software GL rasterises at the flush, and both clocks must see the pass done), then
 // both again. The timestamps are read when the sample is done.
@@ -343,19 +324,29 @@ std::optional<Image> RenderedFrame::preview() const {
 RenderedFrame Renderer::render(int frame, int samples, const std::function<void(int)>& on_sample) {
   const GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
-  const TimeOfDay time = s.timeline.at(frame);
-  const Sun sun = sunAt(s.sun, time);
-  const CameraPose pose = gpu_->camera->at(static_cast<double>(frame));
-  const glm::dmat4 view = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
-  const glm::dmat4 proj = glm::perspective(glm::radians(pose.fov_deg), static_cast<double>(s.width) / s.height, kNear, kFar);
-  const double seconds = time.seconds;
-  const WindState wind = windAt(s.wind, seconds);
+  const double aspect = static_cast<double>(s.width) / s.height;
+  // The frame's own instant (its attributes, the AOVs' reference).
+  const TimeOfDay frame_time = s.timeline.at(frame);
+  const Sun frame_sun = sunAt(s.sun, frame_time);
+  const CameraPose frame_pose = gpu_->camera->at(static_cast<double>(frame));
+  const glm::dmat4 frame_view = glm::inverse(glm::translate(glm::dmat4(1.0), frame_pose.position) * glm::mat4_cast(frame_pose.orientation));
+  const glm::dmat4 frame_proj = glm::perspective(glm::radians(frame_pose.fov_deg), aspect, kNear, kFar);
   samples = std::max(samples, 1);
   if (samples > 1 && !gpu_->accumulation) gpu_->accumulation = std::make_unique<Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
   std::vector<float> depth;
   size_t triangles = 0, patch_count = 0;
   const auto clock_start = std::chrono::steady_clock::now();
   timing_ = FrameTiming{};
+  // What a sample sees, at its own time: everything animated (camera, sun, clouds, wind, water)
+  // is evaluated there, so all of it blurs. The passes below read these.
+  TimeOfDay time;
+  Sun sun;
+  CameraPose pose;
+  WindState wind{};
+  double seconds = 0;
+  glm::dvec3 eye{0.0};  // of the sample's view (on the lens)
+  std::vector<LodPatch> patches;
+  const TerrainLod& lod = *gpu_->lod;
   // A full-screen pass reading `source`'s colour into the bound target.
   auto fullScreen = [&](const Program& program, const Framebuffer& source) {
     gl.Disable(GL_DEPTH_TEST);
@@ -365,9 +356,6 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.BindVertexArray(gpu_->empty_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
   };
-  // The LOD follows the real eye in every view (the reflection too).
-  const TerrainLod& lod = *gpu_->lod;
-  const std::vector<LodPatch> patches = lod.select(pose.position);
   // The sky into the bound target (cleared first), at the far plane, without depth.
   auto drawSky = [&](const glm::dmat4& v, const glm::dmat4& p) {
     gl.DepthMask(GL_TRUE);  // the clear obeys the mask; full-screen passes leave it off
@@ -379,7 +367,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     const GLuint sp = gpu_->sky->id();
     gl.UseProgram(sp);
     gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
-    setLightUniforms(gl, *gpu_->sky, sun, pose.position);
+    setLightUniforms(gl, *gpu_->sky, sun, eye);
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
     gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
                         static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
@@ -397,7 +385,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.UseProgram(tp);
     gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     gl.ProgramUniform4f(tp, gpu_->terrain->uniform("clip_plane"), clip.x, clip.y, clip.z, clip.w);
-    setLightUniforms(gl, *gpu_->terrain, sun, pose.position);
+    setLightUniforms(gl, *gpu_->terrain, sun, eye);
     gl.BindTextureUnit(0, gpu_->normals);
     gl.BindTextureUnit(1, gpu_->albedo);
     gl.BindTextureUnit(2, gpu_->detail);
@@ -415,18 +403,34 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
       triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
     }
   };
+  const std::vector<FrameSample> schedule = frameSamples(samples, s.shutter, s.lens);
+  for (int sample = 0; sample < samples; ++sample) {
+  if (on_sample) on_sample(sample);
+  const FrameSample& fs = schedule[static_cast<size_t>(sample)];
+  const double t = static_cast<double>(frame) + fs.time;
+  time = s.timeline.at(t);
+  sun = sunAt(s.sun, time);
+  pose = gpu_->camera->at(t);
+  seconds = time.seconds;
+  wind = windAt(s.wind, seconds);
+  // The LOD follows the pinhole eye in every view (the lens samples and the reflection too).
+  patches = lod.select(pose.position);
+  const glm::dmat4 pinhole = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
+  glm::dmat4 view = pinhole, p = glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar);
+  if (s.lens.f_stop > 0) {
+    const double radius = apertureRadius(focalLengthMm(pose.fov_deg, aspect, s.lens.sensor_width), s.lens.f_stop);
+    lensView(pinhole, p, radius * fs.lens, s.lens.focus_distance, view, p);
+  }
+  p = shiftedProjection(p, 2.0 * fs.pixel.x / s.width, 2.0 * fs.pixel.y / s.height);
   PassView pass_view;
   pass_view.view = view;
-  pass_view.eye = pose.position;
+  pass_view.projection = p;
+  pass_view.eye = eye = glm::dvec3(glm::inverse(view)[3]);
+  pass_view.placement_eye = pose.position;
   pass_view.forward = pose.orientation * glm::dvec3(0.0, 0.0, -1.0);
   pass_view.seconds = seconds;
   pass_view.sun = sun;
   pass_view.wind = wind;
-  for (int sample = 0; sample < samples; ++sample) {
-  if (on_sample) on_sample(sample);
-  // Sample 0 is the pixel centre; the others Halton (2, 3) offsets within the pixel.
-  const glm::dmat4 p = sample == 0 ? proj : jittered(proj, halton(sample, 2) - 0.5, halton(sample, 3) - 0.5, s.width, s.height);
-  pass_view.projection = p;
   PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
   if (gpu_->water) {
     // The scene mirrored about the water plane, above it only (the reflection's handedness flips:
@@ -499,21 +503,22 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   out.depth = std::move(depth);
 
   auto& attributes = out.attributes;
+  const WindState frame_wind = windAt(s.wind, frame_time.seconds);
   attributes["frame"] = frame;
   attributes["terrain_patches"] = static_cast<int>(patch_count);
   attributes["samples"] = samples;
   attributes["terrain_triangles"] = static_cast<int>(triangles);
-  if (time.utc_seconds) {
-    attributes["utc"] = formatUtc(*time.utc_seconds);
+  if (frame_time.utc_seconds) {
+    attributes["utc"] = formatUtc(*frame_time.utc_seconds);
     // Local mean solar time at the observer's longitude.
-    attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
+    attributes["time_of_day"] = static_cast<float>(std::fmod(frame_time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
   } else {
-    attributes["time_of_day"] = static_cast<float>(std::fmod(time.hours, 24.0));
+    attributes["time_of_day"] = static_cast<float>(std::fmod(frame_time.hours, 24.0));
   }
-  attributes["sun_elevation"] = static_cast<float>(sun.elevation_deg);
-  attributes["sun_azimuth"] = static_cast<float>(sun.azimuth_deg);
-  if (!s.clouds.empty()) attributes["wind_direction"] = static_cast<float>(wind.angle_deg);
-  attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", sun.direction.x, sun.direction.y, sun.direction.z);
+  attributes["sun_elevation"] = static_cast<float>(frame_sun.elevation_deg);
+  attributes["sun_azimuth"] = static_cast<float>(frame_sun.azimuth_deg);
+  if (!s.clouds.empty()) attributes["wind_direction"] = static_cast<float>(frame_wind.angle_deg);
+  attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", frame_sun.direction.x, frame_sun.direction.y, frame_sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.
   auto rowMajor = [](const glm::dmat4& m) {
@@ -523,8 +528,8 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     }
     return rows;
   };
-  out.matrices["worldToCamera"] = rowMajor(view);
-  out.matrices["worldToNDC"] = rowMajor(proj * view);
+  out.matrices["worldToCamera"] = rowMajor(frame_view);
+  out.matrices["worldToNDC"] = rowMajor(frame_proj * frame_view);
   timing_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - clock_start).count();
   return out;
 }

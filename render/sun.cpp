@@ -46,12 +46,12 @@ Sun sunAt(const SunOrbit& o, const SunLight& light, double hours) {
 Sun sunAt(const SunSettings& s, const TimeOfDay& time) {
   if (s.model == SunSettings::Model::kOrbit) return sunAt(s.orbit, s.light, std::fmod(time.hours, 24.0));
   if (!time.utc_seconds) throw std::logic_error("the spa sun model needs a UTC time");
-  const double jd = astro::julianDayFromUnix(static_cast<double>(*time.utc_seconds));
+  const double jd = astro::julianDayFromUnix(*time.utc_seconds);
   double dt = 0;
   if (s.delta_t) {
     dt = *s.delta_t;
   } else {
-    const std::time_t t = static_cast<std::time_t>(*time.utc_seconds);
+    const std::time_t t = static_cast<std::time_t>(std::floor(*time.utc_seconds));
     std::tm tm{};
     gmtime_r(&t, &tm);
     dt = astro::deltaT(tm.tm_year + 1900, tm.tm_mon + 1);

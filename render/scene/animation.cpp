@@ -48,6 +48,13 @@ std::string formatUtc(int64_t seconds) {
   return buf;
 }
 
+double Timeline::frameSeconds() const {
+  if (utc_start_) return step_;
+  return frames_ > 1 ? (end_ - start_) * 3600.0 / static_cast<double>(frames_ - 1) : 0.0;
+}
+
+std::string formatUtc(double seconds) { return formatUtc(static_cast<int64_t>(std::llround(seconds))); }
+
 Timeline Timeline::utc(const std::string& start, const std::string& end, double step, const std::string& what) {
   auto a = parseUtc(start), b = parseUtc(end);
   if (!a) throw usageError(fmt::format("{}: start {} is not an ISO 8601 UTC time like 2026-06-21T03:30:00Z", what, start));
@@ -61,13 +68,13 @@ Timeline Timeline::utc(const std::string& start, const std::string& end, double 
   return t;
 }
 
-TimeOfDay Timeline::at(int frame) const {
+TimeOfDay Timeline::at(double frame) const {
   TimeOfDay out;
   if (utc_start_) {
-    const int64_t s = *utc_start_ + static_cast<int64_t>(std::llround(frame * step_));
+    out.seconds = frame * step_;
+    const double s = static_cast<double>(*utc_start_) + out.seconds;
     out.utc_seconds = s;
-    out.hours = static_cast<double>(((s % 86400) + 86400) % 86400) / 3600.0;
-    out.seconds = static_cast<double>(s - *utc_start_);
+    out.hours = std::fmod(std::fmod(s, 86400.0) + 86400.0, 86400.0) / 3600.0;
     return out;
   }
   out.hours = frames_ == 1 ? start_ : start_ + (end_ - start_) * frame / static_cast<double>(frames_ - 1);

@@ -28,7 +28,7 @@ namespace dusk::render {
 
 struct TimeOfDay {
   double hours = 12.0;                 // day mode: local solar hours (may pass 24); UTC mode: UTC hours
-  std::optional<int64_t> utc_seconds;  // UTC mode: seconds since 1970-01-01T00:00:00Z
+  std::optional<double> utc_seconds;   // UTC mode: seconds since 1970-01-01T00:00:00Z (fractional between frames)
   double seconds = 0;                  // since the first frame (the clock of wind and clouds)
 };
 
@@ -38,7 +38,10 @@ class Timeline {
   // start/end as ISO 8601 UTC ("2026-06-21T03:30:00Z"); a usage Error naming `what` otherwise.
   static Timeline utc(const std::string& start, const std::string& end, double step_seconds, const std::string& what);
   int frames() const { return frames_; }
-  TimeOfDay at(int frame) const;
+  // Frame numbers may be fractional (a motion-blur sample between frames): linear in between.
+  TimeOfDay at(double frame) const;
+  // Scene seconds from one frame to the next (0 for a one-frame day timeline).
+  double frameSeconds() const;
 
  private:
   int frames_ = 1;
@@ -50,6 +53,7 @@ class Timeline {
 // Seconds since the epoch of an ISO 8601 UTC time; nullopt when it is not one.
 std::optional<int64_t> parseUtc(const std::string& text);
 std::string formatUtc(int64_t seconds);
+std::string formatUtc(double seconds);  // rounded to the nearest second
 
 struct CameraKey {
   double time = 0;

@@ -104,9 +104,9 @@ void GrassPass::draw(const PassView& view) {
   const glm::mat4 vp = view.viewProjection();
   gl_.ProgramUniformMatrix4fv(p, program_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
   setLightUniforms(gl_, program_, view.sun, view.eye);
-  const glm::dvec2 c = grassBoxCenter(view.eye, view.forward, settings_.box);
+  const glm::dvec2 c = grassBoxCenter(view.placement_eye, view.forward, settings_.box);
   gl_.ProgramUniform2f(p, program_.uniform("box_center"), static_cast<float>(c.x), static_cast<float>(c.y));
-  const glm::dvec2 f = (c - glm::dvec2(view.eye.x, view.eye.z)) / (0.5 * settings_.box);
+  const glm::dvec2 f = (c - glm::dvec2(view.placement_eye.x, view.placement_eye.z)) / (0.5 * settings_.box);
   gl_.ProgramUniform2f(p, program_.uniform("box_forward"), static_cast<float>(f.x), static_cast<float>(f.y));
   gl_.ProgramUniform2f(p, program_.uniform("wind_direction"), static_cast<float>(view.wind.direction.x), static_cast<float>(view.wind.direction.y));
   // The time as the two phases it drives, in cycles (computed in double: no float drift over long

@@ -13,7 +13,9 @@ namespace dusk::render {
 
 struct PassView {
   glm::dmat4 view{1.0}, projection{1.0};  // this sample's (jittered) projection
-  glm::dvec3 eye{0.0}, forward{0.0, 0.0, -1.0};
+  glm::dvec3 eye{0.0};            // of this view (a lens sample's eye is off the pinhole)
+  glm::dvec3 placement_eye{0.0};  // the pinhole eye: what grass placement and the LOD follow
+  glm::dvec3 forward{0.0, 0.0, -1.0};
   double seconds = 0;  // scene time of the sample
   Sun sun;
   WindState wind{};

@@ -9,6 +9,8 @@ namespace dusk::render {
 
 namespace {
 
+constexpr double kNearPlane = 0.5;  // the renderer's near plane (metres): nothing closer is in focus
+
 std::string assetOf(const ConfigMap& map, const char* key, const bake::BakeScene& scene, const std::vector<std::string>& generators,
                     const std::string& fallback) {
   std::string name = map.string(key, fallback);
@@ -50,6 +52,24 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   s.width = static_cast<int>(res[0]);
   s.height = static_cast<int>(res[1]);
   s.samples = static_cast<int>(r.integer("samples", 1, 256, 1));
+  if (auto mb = r.optionalMap("motion_blur")) {
+    if (mb->has("shutter") && mb->has("shutter_angle")) throw mb->error("shutter_angle", "give shutter (frames) or shutter_angle (degrees), not both");
+    s.shutter.shutter = mb->has("shutter_angle") ? mb->number("shutter_angle", 0, 360) / 360.0 : mb->number("shutter", 0, 1, 0.5);
+    const std::string position = mb->choice("position", {"start", "center", "end"}, "center");
+    s.shutter.position = position == "start" ? ShutterSettings::Position::kStart
+                         : position == "end" ? ShutterSettings::Position::kEnd
+                                             : ShutterSettings::Position::kCenter;
+    mb->finish();
+  }
+  if (auto dof = r.optionalMap("depth_of_field")) {
+    s.lens.f_stop = dof->number("f_stop", 0.1, 1000, 2.8);
+    s.lens.focus_distance = dof->number("focus_distance", kNearPlane, 1e6, s.lens.focus_distance);
+    s.lens.sensor_width = dof->number("sensor_width", 1, 1000, s.lens.sensor_width);
+    s.lens.blades = static_cast<int>(dof->integer("blades", 0, 64, 0));
+    if (s.lens.blades == 1 || s.lens.blades == 2) throw dof->error("blades", "0 (a round aperture) or 3 and more");
+    s.lens.rotation_deg = dof->number("blade_rotation", -360, 360, 0);
+    dof->finish();
+  }
   bool utc = false;
   {
     const std::optional<ConfigMap> t = r.optionalMap("time");

@@ -35,6 +35,7 @@
 #include "render/scene/animation.h"
 #include "render/scene/grass.h"
 #include "render/scene/water.h"
+#include "render/sequence/samples.h"
 #include "render/sun.h"
 
 namespace dusk::render {
@@ -42,6 +43,8 @@ namespace dusk::render {
 struct RenderSettings {
   int width = 960, height = 540;
   int samples = 1;  // renders per frame, averaged (--samples overrides)
+  ShutterSettings shutter;  // motion_blur: exact, over the samples
+  LensSettings lens;        // depth_of_field: a thin lens, over the samples
   Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;
   std::optional<FramePattern> preview;
