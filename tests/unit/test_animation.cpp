@@ -22,6 +22,18 @@ TEST(Timeline, DayModeSpansStartToEnd) {
   EXPECT_DOUBLE_EQ(Timeline::day(7.5, 9.0, 1).at(0).hours, 7.5);
 }
 
+TEST(Timeline, FractionalFramesLieBetweenTheirNeighbours) {
+  Timeline day = Timeline::day(6.0, 8.0, 5);  // 30 minutes a frame
+  EXPECT_DOUBLE_EQ(day.at(2.5).hours, 7.25);
+  EXPECT_DOUBLE_EQ(day.at(2.5).seconds, 4500.0);
+  EXPECT_DOUBLE_EQ(day.frameSeconds(), 1800.0);
+  EXPECT_EQ(Timeline::day(6.0, 6.0, 1).frameSeconds(), 0.0);
+  Timeline utc = Timeline::utc("2026-06-21T03:30:00Z", "2026-06-21T04:30:00Z", 600, "timeline");
+  EXPECT_DOUBLE_EQ(*utc.at(1.25).utc_seconds - *utc.at(1).utc_seconds, 150.0);
+  EXPECT_DOUBLE_EQ(utc.frameSeconds(), 600.0);
+  EXPECT_EQ(formatUtc(*utc.at(1.25).utc_seconds), "2026-06-21T03:42:30Z");
+}
+
 TEST(Timeline, UtcModeStepsInstants) {
   Timeline t = Timeline::utc("2026-06-21T03:30:00Z", "2026-06-21T04:30:00Z", 600, "timeline");
   EXPECT_EQ(t.frames(), 7);
