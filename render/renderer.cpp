@@ -107,8 +107,8 @@ const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string&
 }  // namespace
 
 struct Renderer::Gpu {
-  std::unique_ptr<Program> sky, terrain, accumulate, display;
-  std::unique_ptr<Framebuffer> fb, accumulation, display_fb;
+  std::unique_ptr<Program> sky, terrain, accumulate, display, motion;
+  std::unique_ptr<Framebuffer> fb, accumulation, display_fb, motion_fb;
   GLuint empty_vao = 0;  // full-screen triangles come from gl_VertexID
   GpuMesh dome, full, quadrant;
   std::unique_ptr<TerrainLod> lod;
@@ -141,6 +141,12 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.CreateVertexArrays(1, &gpu_->empty_vao);
   gpu_->accumulate = std::make_unique<Program>(context, "fullscreen.vert", "accumulate.frag", shader_dir);
   gl.ProgramUniform1i(gpu_->accumulate->id(), gpu_->accumulate->uniform("image0"), 0);
+  if (s.motion_vectors) {
+    gpu_->motion = std::make_unique<Program>(context, "fullscreen.vert", "motion.frag", shader_dir);
+    gpu_->motion_fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA32F, false);
+    gl.ProgramUniform1i(gpu_->motion->id(), gpu_->motion->uniform("depth_texture"), 0);
+    gl.ProgramUniform2f(gpu_->motion->id(), gpu_->motion->uniform("viewport"), static_cast<float>(s.width), static_cast<float>(s.height));
+  }
   // Previews on the GPU when OpenColorIO's transform is plain GLSL (no LUT textures).
   if (s.preview) {
     const std::string ocio = Preview(s.view).glsl();
@@ -295,9 +301,12 @@ Image RenderedFrame::scene() const {
   img.width = width;
   img.height = height;
   img.channels = {"R", "G", "B", "A", "Z"};
-  img.pixels.resize(img.pixelCount() * 5);
+  if (!motion.empty()) img.channels.insert(img.channels.end(), {"forward.u", "forward.v", "backward.u", "backward.v"});
+  const size_t nc = img.channels.size();
+  img.pixels.resize(img.pixelCount() * nc);
   for (size_t p = 0; p < img.pixelCount(); ++p) {
-    float* o = &img.pixels[p * 5];
+    float* o = &img.pixels[p * nc];
+    if (!motion.empty()) std::copy_n(&motion[p * 4], 4, o + 5);
     for (int c = 0; c < 3; ++c) o[c] = rgba[p * 4 + c];
     o[3] = 1.0f;
     const double d = depth[p];
@@ -419,7 +428,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   glm::dmat4 view = pinhole, p = glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar);
   if (s.lens.f_stop > 0) {
     const double radius = apertureRadius(focalLengthMm(pose.fov_deg, aspect, s.lens.sensor_width), s.lens.f_stop);
-    lensView(pinhole, p, radius * fs.lens, s.lens.focus_distance, view, p);
+    lensView(pinhole, p, radius * fs.lens, pose.focus > 0 ? pose.focus : s.lens.focus_distance, view, p);
   }
   p = shiftedProjection(p, 2.0 * fs.pixel.x / s.width, 2.0 * fs.pixel.y / s.height);
   PassView pass_view;
@@ -461,6 +470,32 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gpu_->water->draw(pass_view);
     clock.end();
   }
+  if (sample == 0 && gpu_->motion) {
+    // Motion vectors from this (pinhole, frame-time) sample's depth, toward the next and the
+    // previous frame's cameras.
+    clock.begin("motion");
+    auto viewProjectionAt = [&](double frame_number) {
+      const CameraPose c = gpu_->camera->at(frame_number);
+      const glm::dmat4 v = glm::inverse(glm::translate(glm::dmat4(1.0), c.position) * glm::mat4_cast(c.orientation));
+      return glm::mat4(glm::perspective(glm::radians(c.fov_deg), aspect, kNear, kFar) * v);
+    };
+    const Program& mp = *gpu_->motion;
+    const glm::mat4 inverse_vp = glm::inverse(glm::mat4(frame_proj * frame_view)), next = viewProjectionAt(frame + 1.0),
+                    previous = viewProjectionAt(frame - 1.0);
+    gl.ProgramUniformMatrix4fv(mp.id(), mp.uniform("inverse_view_projection"), 1, GL_FALSE, glm::value_ptr(inverse_vp));
+    gl.ProgramUniformMatrix4fv(mp.id(), mp.uniform("next_view_projection"), 1, GL_FALSE, glm::value_ptr(next));
+    gl.ProgramUniformMatrix4fv(mp.id(), mp.uniform("previous_view_projection"), 1, GL_FALSE, glm::value_ptr(previous));
+    const glm::vec3 e(frame_pose.position);
+    gl.ProgramUniform3f(mp.id(), mp.uniform("camera_position"), e.x, e.y, e.z);
+    gpu_->motion_fb->bind();
+    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    gl.UseProgram(mp.id());
+    gl.BindTextureUnit(0, gpu_->fb->depthTexture());
+    gl.BindVertexArray(gpu_->empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    clock.end();
+  }
   if (samples > 1) {
     clock.begin("accumulate");
     gpu_->accumulation->bind();
@@ -496,6 +531,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   }
   const auto read_start = std::chrono::steady_clock::now();
   out.rgba = result.readColor();
+  if (gpu_->motion) out.motion = gpu_->motion_fb->readColor();
   if (gpu_->display) out.display = gpu_->display_fb->readBytes();
   timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   out.width = s.width;

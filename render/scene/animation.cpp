@@ -101,8 +101,8 @@ CameraPath::CameraPath(std::vector<CameraKey> keys) : keys_(std::move(keys)) {
 }
 
 CameraPose CameraPath::at(double time) const {
-  if (time <= keys_.front().time) return {keys_.front().position, keys_.front().orientation, keys_.front().fov_deg};
-  if (time >= keys_.back().time) return {keys_.back().position, keys_.back().orientation, keys_.back().fov_deg};
+  if (time <= keys_.front().time) return {keys_.front().position, keys_.front().orientation, keys_.front().fov_deg, keys_.front().focus};
+  if (time >= keys_.back().time) return {keys_.back().position, keys_.back().orientation, keys_.back().fov_deg, keys_.back().focus};
   size_t i = 0;
   while (time > keys_[i + 1].time) ++i;
   const CameraKey &k1 = keys_[i], &k2 = keys_[i + 1];
@@ -114,7 +114,7 @@ CameraPose CameraPath::at(double time) const {
   const glm::dvec3 p = 0.5 * ((2.0 * p1) + (-p0 + p2) * u + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * u2 + (-p0 + 3.0 * p1 - 3.0 * p2 + p3) * u3);
   glm::dquat q2 = k2.orientation;
   if (glm::dot(k1.orientation, q2) < 0) q2 = -q2;  // the shorter arc
-  return {p, glm::normalize(glm::slerp(k1.orientation, q2, u)), k1.fov_deg + (k2.fov_deg - k1.fov_deg) * u};
+  return {p, glm::normalize(glm::slerp(k1.orientation, q2, u)), k1.fov_deg + (k2.fov_deg - k1.fov_deg) * u, k1.focus + (k2.focus - k1.focus) * u};
 }
 
 glm::dquat lookAt(const glm::dvec3& eye, const glm::dvec3& target) {

@@ -6,7 +6,7 @@
 //    frame: start). UTC mode: instant start + i · step seconds, up to end inclusive.
 //  - CameraPath: at least 2 keyframes with strictly increasing finite times. Position: uniform
 //    Catmull-Rom through the keyframes (end tangents from mirrored neighbours: p[-1] = 2 p0 - p1);
-//    orientation: shortest-arc slerp of unit quaternions; fov: linear. Before the first and after
+//    orientation: shortest-arc slerp of unit quaternions; fov and focus: linear. Before the first and after
 //    the last keyframe the path holds still.
 //  - Wind (report 4.2.3, "Brownian" wind): a current and a future direction angle; every
 //    `period` seconds the future one becomes current and a new future one is drawn normally
@@ -60,12 +60,14 @@ struct CameraKey {
   glm::dvec3 position{0.0};
   glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // camera looks down its -Z, Y up
   double fov_deg = 50.0;
+  double focus = 0;  // metres: the thin lens's focus distance at this key (0: depth_of_field's)
 };
 
 struct CameraPose {
   glm::dvec3 position;
   glm::dquat orientation;
   double fov_deg;
+  double focus = 0;  // metres, linear between keys (a rack focus); 0: none given
 };
 
 class CameraPath {

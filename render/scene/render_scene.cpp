@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace dusk::render {
@@ -61,6 +62,7 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
                                              : ShutterSettings::Position::kCenter;
     mb->finish();
   }
+  s.motion_vectors = r.boolean("motion_vectors", false);
   if (auto dof = r.optionalMap("depth_of_field")) {
     s.lens.f_stop = dof->number("f_stop", 0.1, 1000, 2.8);
     s.lens.focus_distance = dof->number("focus_distance", kNearPlane, 1e6, s.lens.focus_distance);
@@ -222,9 +224,13 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
     ck.position = vec3(k, "position", -1e7, 1e7);
     ck.orientation = lookAt(ck.position, vec3(k, "look_at", -1e7, 1e7));
     ck.fov_deg = k.number("fov", 1, 170, 50);
+    if (k.has("focus")) ck.focus = k.number("focus", kNearPlane, 1e6);
     k.finish();
     keys.push_back(ck);
   }
+  const size_t focused = static_cast<size_t>(std::count_if(keys.begin(), keys.end(), [](const CameraKey& k) { return k.focus > 0; }));
+  if (focused != 0 && focused != keys.size()) throw r.error("camera", "give focus on every keyframe (a rack focus) or on none");
+  if (focused != 0 && s.lens.f_stop <= 0) throw r.error("camera", "keyframe focus needs depth_of_field (an f_stop)");
   try {
     s.camera = CameraPath(keys).keys();
   } catch (const std::invalid_argument& e) {

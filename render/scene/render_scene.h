@@ -45,6 +45,7 @@ struct RenderSettings {
   int samples = 1;  // renders per frame, averaged (--samples overrides)
   ShutterSettings shutter;  // motion_blur: exact, over the samples
   LensSettings lens;        // depth_of_field: a thin lens, over the samples
+  bool motion_vectors = false;  // screen-space motion vectors as extra EXR channels
   Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;
   std::optional<FramePattern> preview;

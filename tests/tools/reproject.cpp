@@ -1,3 +1,7 @@
+// dusk_test_reproject --motion A.exr B.exr: checks A's forward motion vectors (forward.u/v,
+// pixels, y up) against the motion of each terrain pixel of A into B computed here from A's Z and
+// both frames' matrices; prints the mean and largest difference in pixels and the pixel count.
+//
 // dusk_test_reproject A.exr B.exr: how far B's terrain moved from A's beyond the camera's own
 // motion. Each pixel of B with a finite Z is taken back to world space through B's worldToCamera
 // and worldToNDC, projected into A, and its expected distance compared with A's Z at that pixel.
@@ -8,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <glm/glm.hpp>
 
 #include "bake/core/error.h"
@@ -32,9 +37,58 @@ constexpr float kSky = 60000.0f;
 
 }  // namespace
 
+// The world position of pixel (x, y) at distance z (along the view axis) of an image with
+// camera-to-NDC `proj` and camera-to-world `world`.
+glm::dvec4 worldOf(int x, int y, double z, int w, int h, const glm::dmat4& proj, const glm::dmat4& world) {
+  // Camera-space point (X, Y, -z) whose projection is this pixel's centre: two linear equations
+  // clip.x = nx clip.w, clip.y = ny clip.w in X and Y.
+  const double nx = (x + 0.5) / w * 2.0 - 1.0, ny = 1.0 - (y + 0.5) / h * 2.0;
+  const glm::dvec4 ex = glm::dvec4(proj[0][0], proj[1][0], proj[2][0], proj[3][0]) - nx * glm::dvec4(proj[0][3], proj[1][3], proj[2][3], proj[3][3]);
+  const glm::dvec4 ey = glm::dvec4(proj[0][1], proj[1][1], proj[2][1], proj[3][1]) - ny * glm::dvec4(proj[0][3], proj[1][3], proj[2][3], proj[3][3]);
+  const double rx = -(ex.z * -z + ex.w), ry = -(ey.z * -z + ey.w);
+  const double det = ex.x * ey.y - ex.y * ey.x;
+  return world * glm::dvec4((rx * ey.y - ex.y * ry) / det, (ex.x * ry - rx * ey.x) / det, -z, 1.0);
+}
+
+int motionCheck(const Image& a, const Image& b) {
+  const size_t za = *a.channelIndex("Z");
+  const auto fu = a.channelIndex("forward.u"), fv = a.channelIndex("forward.v");
+  if (!fu || !fv) throw dusk::runtimeError("A has no forward.u / forward.v channels");
+  const glm::dmat4 a_view = columnVector(a, "worldToCamera"), a_ndc = columnVector(a, "worldToNDC"), b_ndc = columnVector(b, "worldToNDC");
+  const glm::dmat4 a_proj = a_ndc * glm::inverse(a_view), a_world = glm::inverse(a_view);
+  const int w = a.width, h = a.height;
+  double sum = 0, worst = 0;
+  long count = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double z = a.at(x, y, za);
+      if (z >= kSky) continue;
+      const glm::dvec4 clip = b_ndc * worldOf(x, y, z, w, h, a_proj, a_world);
+      if (clip.w <= 0) continue;
+      // Pixel displacement, y up (GL window coordinates): NDC difference x half the size.
+      const double nx = (x + 0.5) / w * 2.0 - 1.0, ny = 1.0 - (y + 0.5) / h * 2.0;
+      const double du = (clip.x / clip.w - nx) * 0.5 * w, dv = (clip.y / clip.w - ny) * 0.5 * h;
+      const double e = std::hypot(du - a.at(x, y, *fu), dv - a.at(x, y, *fv));
+      sum += e;
+      worst = std::max(worst, e);
+      ++count;
+    }
+  }
+  std::printf("%.6f %.6f %ld\n", count ? sum / static_cast<double>(count) : 0.0, worst, count);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--motion") {
+    try {
+      return motionCheck(dusk::io::readExr(argv[2]), dusk::io::readExr(argv[3]));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
+      return 1;
+    }
+  }
   if (argc != 3) {
-    std::fprintf(stderr, "usage: dusk_test_reproject A.exr B.exr\n");
+    std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr\n");
     return 2;
   }
   try {
@@ -51,18 +105,7 @@ int main(int argc, char** argv) {
       for (int x = 0; x < w; ++x) {
         const double z = b.at(x, y, zb);
         if (z >= kSky) continue;
-        // Camera-space point (X, Y, -z) whose projection is this pixel's centre: two linear
-        // equations clip.x = nx clip.w, clip.y = ny clip.w in X and Y.
-        const double nx = (x + 0.5) / w * 2.0 - 1.0, ny = 1.0 - (y + 0.5) / h * 2.0;
-        const glm::dvec4 ex = glm::dvec4(b_proj[0][0], b_proj[1][0], b_proj[2][0], b_proj[3][0]) -
-                              nx * glm::dvec4(b_proj[0][3], b_proj[1][3], b_proj[2][3], b_proj[3][3]);
-        const glm::dvec4 ey = glm::dvec4(b_proj[0][1], b_proj[1][1], b_proj[2][1], b_proj[3][1]) -
-                              ny * glm::dvec4(b_proj[0][3], b_proj[1][3], b_proj[2][3], b_proj[3][3]);
-        // ex · (X, Y, -z, 1) = 0 and ey · (X, Y, -z, 1) = 0.
-        const double rx = -(ex.z * -z + ex.w), ry = -(ey.z * -z + ey.w);
-        const double det = ex.x * ey.y - ex.y * ey.x;
-        const glm::dvec4 cam((rx * ey.y - ex.y * ry) / det, (ex.x * ry - rx * ey.x) / det, -z, 1.0);
-        const glm::dvec4 world = b_world * cam;
+        const glm::dvec4 world = worldOf(x, y, z, w, h, b_proj, b_world);
         const glm::dvec4 clip = a_ndc * world;
         if (clip.w <= 0) continue;
         const double ax = (clip.x / clip.w + 1.0) * 0.5 * w, ay = (1.0 - clip.y / clip.w) * 0.5 * h;
