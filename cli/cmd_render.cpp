@@ -1,6 +1,7 @@
 // dusk render [SCENE.yaml]: bakes what the scene's render section needs, renders its frames on a
 // headless GL context and writes them (EXR, and PNG previews) on a background thread.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -164,6 +165,13 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (s.width < 16 || s.height < 16) throw usageError("--resolution: at least 16x16");
   }
   const int samples = options.samples > 0 ? options.samples : s.samples;
+  for (const render::PostEffectSettings& e : s.post) {
+    if (e.frameDependent()) {
+      spdlog::warn("post effect {} depends on the previous frame: the frames render in order, and a frame range (or --resume) starts it "
+                   "afresh at its first frame",
+                   e.name);
+    }
+  }
   std::vector<long> frames;
   if (options.frames.empty()) {
     for (int f = 0; f < s.timeline.frames(); ++f) frames.push_back(f);

@@ -19,6 +19,7 @@
 #include "render/gl/texture.h"
 #include "render/gl/shader.h"
 #include "render/output/preview.h"
+#include "render/post/stack.h"
 #include "render/scene/grass.h"
 #include "render/scene/water.h"
 #include "render/sequence/samples.h"
@@ -32,30 +33,6 @@ double gradientU(double e) {
   if (e >= -10.0) return 0.5 - 0.02 * e;
   if (e >= -18.0) return 0.7 + 0.3 * (-10.0 - e) / 8.0;
   return 1.0;
-}
-
-double FrameTiming::cpuMs() const {
-  double passes_ms = 0;
-  for (const auto& [name, t] : passes) passes_ms += t.wall_ms;
-  return std::max(0.0, total_ms - passes_ms - readback_ms);
-}
-
-PassTiming& FrameTiming::pass(const std::string& name) {
-  for (auto& [n, t] : passes) {
-    if (n == name) return t;
-  }
-  return passes.emplace_back(name, PassTiming{}).second;
-}
-
-FrameTiming& FrameTiming::operator+=(const FrameTiming& o) {
-  for (const auto& [name, t] : o.passes) {
-    PassTiming& mine = pass(name);
-    mine.gl_ms += t.gl_ms;
-    mine.wall_ms += t.wall_ms;
-  }
-  readback_ms += o.readback_ms;
-  total_ms += o.total_ms;
-  return *this;
 }
 
 namespace {
@@ -116,14 +93,16 @@ struct Renderer::Gpu {
   TerrainMaps maps;
   std::unique_ptr<GrassPass> grass;
   std::unique_ptr<WaterPass> water;
+  std::unique_ptr<PostStack> post;
+  GLuint frame_depth = 0;  // the pinhole sample's depth, for the post stack
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
-  static constexpr int kMaxPasses = 8;
+  static constexpr int kMaxPasses = 16;
   GLuint stamps[2 * kMaxPasses] = {};  // timestamps: each pass's start and end
   const GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
-    GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights};
-    gl->DeleteTextures(7, t);
+    GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights, frame_depth};
+    gl->DeleteTextures(8, t);
     gl->DeleteVertexArrays(1, &empty_vao);
     gl->DeleteQueries(2 * kMaxPasses, stamps);
   }
@@ -247,6 +226,15 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
     for (const io::ExrPart& f : frames) images.push_back(&f.image);
     gpu_->water = std::make_unique<WaterPass>(context, s.water, images, gpu_->maps, s.width, s.height, shader_dir);
   }
+  if (!s.post.empty()) {
+    gpu_->post = std::make_unique<PostStack>(context, s.post, s.width, s.height, shader_dir);
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->frame_depth);
+    gl.TextureStorage2D(gpu_->frame_depth, 1, GL_DEPTH_COMPONENT32F, s.width, s.height);
+    gl.TextureParameteri(gpu_->frame_depth, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TextureParameteri(gpu_->frame_depth, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TextureParameteri(gpu_->frame_depth, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TextureParameteri(gpu_->frame_depth, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
   context.check("renderer set-up");
 }
 
@@ -256,43 +244,6 @@ bool Renderer::displaysOnGpu() const { return gpu_->display != nullptr; }
 
 namespace {
 
-// Times the passes of one sample: at a pass's start a GL timestamp and the CPU clock; at its end
-// glFinish (software GL rasterises at the flush, and both clocks must see the pass done), then
-// both again. The timestamps are read when the sample is done.
-class PassClock {
- public:
-  PassClock(const GlApi& gl, const GLuint* queries, int max_passes) : gl_(gl), queries_(queries), max_(max_passes) {}
-  void begin(const char* name) {
-    if (count_ == max_) throw std::logic_error("PassClock: too many passes");
-    names_[static_cast<size_t>(count_)] = name;
-    gl_.QueryCounter(queries_[2 * count_], GL_TIMESTAMP);
-    start_ = std::chrono::steady_clock::now();
-  }
-  void end() {
-    gl_.Finish();
-    wall_[static_cast<size_t>(count_)] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
-    gl_.QueryCounter(queries_[2 * count_ + 1], GL_TIMESTAMP);
-    ++count_;
-  }
-  void addTo(FrameTiming& timing) const {
-    gl_.Finish();
-    for (int i = 0; i < count_; ++i) {
-      GLuint64 ns[2] = {0, 0};
-      for (int k = 0; k < 2; ++k) gl_.GetQueryObjectui64v(queries_[2 * i + k], GL_QUERY_RESULT, &ns[k]);
-      PassTiming& t = timing.pass(names_[static_cast<size_t>(i)]);
-      t.gl_ms += static_cast<double>(ns[1] - ns[0]) * 1e-6;
-      t.wall_ms += wall_[static_cast<size_t>(i)];
-    }
-  }
-
- private:
-  const GlApi& gl_;
-  const GLuint* queries_;
-  int max_, count_ = 0;
-  std::array<const char*, 16> names_{};
-  std::array<double, 16> wall_{};
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -470,6 +421,9 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gpu_->water->draw(pass_view);
     clock.end();
   }
+  if (sample == 0 && gpu_->post) {
+    gl.CopyImageSubData(gpu_->fb->depthTexture(), GL_TEXTURE_2D, 0, 0, 0, 0, gpu_->frame_depth, GL_TEXTURE_2D, 0, 0, 0, 0, s.width, s.height, 1);
+  }
   if (sample == 0 && gpu_->motion) {
     // Motion vectors from this (pinhole, frame-time) sample's depth, toward the next and the
     // previous frame's cameras.
@@ -518,7 +472,13 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   }
   }
-  const Framebuffer& result = samples > 1 ? *gpu_->accumulation : *gpu_->fb;
+  const Framebuffer* accumulated = samples > 1 ? gpu_->accumulation.get() : gpu_->fb.get();
+  if (gpu_->post) {
+    PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+    accumulated = &gpu_->post->apply(*accumulated, gpu_->frame_depth, frame_time.seconds, s.timeline.frameSeconds(), kNear, kFar, clock);
+    clock.addTo(timing_);
+  }
+  const Framebuffer& result = *accumulated;
   RenderedFrame out;
   if (gpu_->display) {
     PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);

@@ -18,30 +18,13 @@
 
 #include "bake/core/image.h"
 #include "render/gl/context.h"
+#include "render/scene/pass.h"
 #include "render/scene/render_scene.h"
 
 namespace dusk::render {
 
 // The baked files the renderer reads, by asset name (each asset's files in output order).
 using AssetFiles = std::map<std::string, std::vector<std::filesystem::path>>;
-
-// Where a frame's time went, summed over its samples (milliseconds). Each pass has two times: `gl`
-// from GL timestamp queries around it, and `wall` on the CPU's clock from its first GL call until
-// it has finished (glFinish). On a GPU the two differ by the driver's overhead; on software GL
-// (llvmpipe) the wall time is the honest one: llvmpipe shades vertices in the draw calls and
-// clears and rasterises at the flush, which its timestamps do not fully see. CPU-side work is what
-// the frame spends outside the passes and the read-back: LOD selection, uniforms, accumulation,
-// the conversion to the output image.
-struct PassTiming {
-  double gl_ms = 0, wall_ms = 0;
-};
-struct FrameTiming {
-  std::vector<std::pair<std::string, PassTiming>> passes;  // in the order they ran
-  double readback_ms = 0, total_ms = 0;
-  double cpuMs() const;
-  PassTiming& pass(const std::string& name);  // added if new
-  FrameTiming& operator+=(const FrameTiming& other);
-};
 
 // One rendered frame as read back: scene-linear RGBA, the first sample's GL depth and, when the
 // scene asks for previews and OpenColorIO's transform runs on the GPU, the display preview as

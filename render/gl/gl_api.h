@@ -56,6 +56,7 @@ namespace dusk::render {
   X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                          \
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                                                  \
   X(PFNGLFRONTFACEPROC, FrontFace)                                                                  \
+  X(PFNGLCOPYIMAGESUBDATAPROC, CopyImageSubData)                                                    \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                                  \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                                                  \
   X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                                                          \

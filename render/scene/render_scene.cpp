@@ -63,6 +63,20 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
     mb->finish();
   }
   s.motion_vectors = r.boolean("motion_vectors", false);
+  if (r.has("post")) {
+    for (const ConfigMap& e : r.maps("post")) {
+      std::vector<std::string> names;
+      for (const PostEffectSpec& spec : postEffects()) names.push_back(spec.name);
+      PostEffectSettings effect;
+      effect.name = e.choice("effect", names);
+      for (const PostParam& param : findPostEffect(effect.name)->params) {
+        effect.params[param.name] = param.count == 1 ? std::vector<double>{e.number(param.name, param.lo, param.hi, param.fallback[0])}
+                                                     : e.numbers(param.name, static_cast<size_t>(param.count), param.lo, param.hi, param.fallback);
+      }
+      e.finish();
+      s.post.push_back(std::move(effect));
+    }
+  }
   if (auto dof = r.optionalMap("depth_of_field")) {
     s.lens.f_stop = dof->number("f_stop", 0.1, 1000, 2.8);
     s.lens.focus_distance = dof->number("focus_distance", kNearPlane, 1e6, s.lens.focus_distance);

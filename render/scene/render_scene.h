@@ -32,6 +32,7 @@
 #include "bake/core/config.h"
 #include "bake/core/frames.h"
 #include "bake/store/scene.h"
+#include "render/post/stack.h"
 #include "render/scene/animation.h"
 #include "render/scene/grass.h"
 #include "render/scene/water.h"
@@ -46,6 +47,7 @@ struct RenderSettings {
   ShutterSettings shutter;  // motion_blur: exact, over the samples
   LensSettings lens;        // depth_of_field: a thin lens, over the samples
   bool motion_vectors = false;  // screen-space motion vectors as extra EXR channels
+  std::vector<PostEffectSettings> post;  // the post-process stack, in order
   Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;
   std::optional<FramePattern> preview;

@@ -1,0 +1,186 @@
+// The post-process stack; see stack.h. Report chapter 6 (PostProcessNode: uniforms bound by
+// name, ping-pong, the final image kept for the next frame).
+#include "render/post/stack.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "bake/core/error.h"
+
+namespace dusk::render {
+
+const std::vector<PostEffectSpec>& postEffects() {
+  static const std::vector<PostEffectSpec> effects = {
+      {"exposure", {"exposure"},
+       {{"ev100", 1, -30, 30, {0.0}, "manual exposure: the image times 2^-ev100"},
+        {"auto", 1, 0, 1, {0.0}, "1: auto-exposure (frame-dependent)"},
+        {"key", 1, 0.001, 10, {0.18}, "auto: the log-average luminance it brings the frame to"},
+        {"speed", 1, 0, 1000, {1.0}, "auto: adaptation rate per second of scene time (0: instant)"}},
+       "exposure before the display view"},
+      {"glow", {"glow_h", "glow_v"},
+       {{"radius", 1, 0.5, 64, {8.0}, "blur radius in pixels (Gaussian sigma = radius / 2)"},
+        {"threshold", 1, 0, 1e6, {1.0}, "only light above this glows"},
+        {"strength", 1, 0, 100, {0.3}, "how much of the blurred light is added"}},
+       "separable glow: 2N lookups a pixel"},
+      {"glow_single", {"glow_single"},
+       {{"radius", 1, 0.5, 64, {8.0}, "blur radius in pixels"},
+        {"threshold", 1, 0, 1e6, {1.0}, "only light above this glows"},
+        {"strength", 1, 0, 100, {0.3}, "how much of the blurred light is added"}},
+       "the same glow in one pass: N² lookups a pixel"},
+      {"depth_of_field", {"dof_h", "dof_v"},
+       {{"focus_distance", 1, 0, 1e6, {0.0}, "metres; 0: the depth at the centre of the screen"},
+        {"radius", 1, 0, 64, {6.0}, "pixels of blur at full defocus"},
+        {"range", 1, 0.001, 1e6, {200.0}, "metres from the focus to full defocus"}},
+       "the report's post depth of field"},
+      {"ghosting", {"ghosting"}, {{"persistence", 1, 0, 0.99, {0.6}, "the previous final image's share"}},
+       "the report's ghosting motion blur (frame-dependent)"},
+      {"edges", {"edges"},
+       {{"strength", 1, 0, 1, {0.8}, "how dark edges get"}, {"sensitivity", 1, 0, 1000, {2.0}, "edge response per unit of gradient"}},
+       "edge detection"},
+      {"underwater", {"underwater"},
+       {{"color", 3, 0, 100, {0.02, 0.09, 0.1}, "the water's colour (scene-linear)"},
+        {"visibility", 1, 0.01, 1e6, {25.0}, "metres to 63% fog"},
+        {"wobble", 1, 0, 100, {1.5}, "pixels of wobble"}},
+       "underwater tint"},
+  };
+  return effects;
+}
+
+const PostEffectSpec* findPostEffect(const std::string& name) {
+  for (const PostEffectSpec& e : postEffects()) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+bool PostEffectSettings::frameDependent() const {
+  if (name == "ghosting") return true;
+  auto it = params.find("auto");
+  return name == "exposure" && it != params.end() && it->second.at(0) > 0.5;
+}
+
+struct PostStack::Pass {
+  std::unique_ptr<Program> program;
+  GLint image0, image1, final0, depth, time, resolution, near_far;
+};
+
+PostStack::PostStack(const GlContext& context, const std::vector<PostEffectSettings>& effects, int width, int height,
+                     const std::optional<std::filesystem::path>& shader_dir)
+    : context_(context), gl_(context.gl()), effects_(effects) {
+  for (const PostEffectSettings& e : effects) {
+    const PostEffectSpec* spec = findPostEffect(e.name);
+    if (!spec) throw std::invalid_argument("PostStack: no effect " + e.name);
+    std::vector<std::unique_ptr<Pass>> passes;
+    for (const std::string& name : spec->passes) {
+      auto p = std::make_unique<Pass>();
+      p->program = std::make_unique<Program>(context, "fullscreen.vert", "post/" + name + ".frag", shader_dir);
+      const Program& pr = *p->program;
+      p->image0 = pr.uniform("image0");
+      p->image1 = pr.uniform("image1");
+      p->final0 = pr.uniform("finalImage0");
+      p->depth = pr.uniform("depth");
+      p->time = pr.uniform("time");
+      p->resolution = pr.uniform("resolution");
+      p->near_far = pr.uniform("near_far");
+      // Units: image0 0, image1 1, finalImage0 2, depth 3; parameters by name.
+      for (auto [location, unit] : {std::pair{p->image0, 0}, {p->image1, 1}, {p->final0, 2}, {p->depth, 3}}) {
+        if (location >= 0) gl_.ProgramUniform1i(pr.id(), location, unit);
+      }
+      if (p->resolution >= 0) gl_.ProgramUniform2f(pr.id(), p->resolution, static_cast<float>(width), static_cast<float>(height));
+      for (const auto& [key, value] : e.params) {
+        const GLint loc = pr.uniform(key.c_str());
+        if (loc < 0) continue;
+        if (value.size() == 3) {
+          gl_.ProgramUniform3f(pr.id(), loc, static_cast<float>(value[0]), static_cast<float>(value[1]), static_cast<float>(value[2]));
+        } else {
+          gl_.ProgramUniform1f(pr.id(), loc, static_cast<float>(value[0]));
+        }
+      }
+      passes.push_back(std::move(p));
+    }
+    passes_.push_back(std::move(passes));
+  }
+  for (auto& t : targets_) t = std::make_unique<Framebuffer>(context, width, height, GL_RGBA32F, false);
+  final_ = std::make_unique<Framebuffer>(context, width, height, GL_RGBA32F, false);
+  luminance_ = std::make_unique<Framebuffer>(context, 64, 64, GL_RGBA32F, false);
+  luminance_program_ = std::make_unique<Program>(context, "fullscreen.vert", "post/luminance.frag", shader_dir);
+  gl_.ProgramUniform1i(luminance_program_->id(), luminance_program_->uniform("image0"), 0);
+  gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("resolution"), 64.0f, 64.0f);
+  gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("block"), 1.0f / 64.0f, 1.0f / 64.0f);
+  gl_.CreateVertexArrays(1, &vao_);
+  context.check("post stack set-up");
+}
+
+PostStack::~PostStack() { gl_.DeleteVertexArrays(1, &vao_); }
+
+const Framebuffer& PostStack::apply(const Framebuffer& frame, GLuint depth_texture, double seconds, double frame_seconds, double near,
+                                    double far, PassClock& clock) {
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_FALSE);
+  gl_.Disable(GL_BLEND);
+  gl_.BindVertexArray(vao_);
+  const Framebuffer* input = &frame;
+  for (size_t e = 0; e < effects_.size(); ++e) {
+    const PostEffectSettings& effect = effects_[e];
+    clock.begin("post." + effect.name);
+    const Framebuffer* effect_input = input;
+    if (effect.name == "exposure") {
+      // Manual: 2^-ev100. Auto: the frame's log-average luminance (a 64x64 grid of 4x4-point
+      // means, read back) brought to the key, adapted over scene time from the previous frame's.
+      double scale = std::exp2(-effect.params.at("ev100")[0]);
+      if (effect.frameDependent()) {
+        luminance_->bind();
+        gl_.UseProgram(luminance_program_->id());
+        gl_.BindTextureUnit(0, input->colorTexture());
+        gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+        const std::vector<float> logs = luminance_->readColor();
+        double sum = 0;
+        for (size_t i = 0; i < logs.size(); i += 4) sum += logs[i];
+        const double target = sum / static_cast<double>(logs.size() / 4);
+        const double speed = effect.params.at("speed")[0];
+        if (!adapted_log_luminance_ || speed <= 0) {
+          adapted_log_luminance_ = target;
+        } else {
+          adapted_log_luminance_ = target + (*adapted_log_luminance_ - target) * std::exp(-speed * frame_seconds);
+        }
+        scale *= effect.params.at("key")[0] / std::exp(*adapted_log_luminance_);
+      }
+      for (auto& pass : passes_[e]) gl_.ProgramUniform1f(pass->program->id(), pass->program->uniform("scale"), static_cast<float>(scale));
+    }
+    for (auto& pass : passes_[e]) {
+      // Ping-pong, never writing what this pass or the effect reads.
+      Framebuffer* pick = nullptr;
+      for (auto& t : targets_) {
+        if (t.get() != input && t.get() != effect_input) {
+          pick = t.get();
+          break;
+        }
+      }
+      Framebuffer& target = *pick;
+      target.bind();
+      const GLuint pid = pass->program->id();
+      gl_.UseProgram(pid);
+      if (pass->time >= 0) gl_.ProgramUniform1f(pid, pass->time, static_cast<float>(seconds));
+      if (pass->near_far >= 0) gl_.ProgramUniform2f(pid, pass->near_far, static_cast<float>(near), static_cast<float>(far));
+      gl_.BindTextureUnit(0, input->colorTexture());
+      gl_.BindTextureUnit(1, effect_input->colorTexture());
+      gl_.BindTextureUnit(2, have_final_ ? final_->colorTexture() : frame.colorTexture());
+      gl_.BindTextureUnit(3, depth_texture);
+      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+      input = &target;
+    }
+    clock.end();
+  }
+  // Keep the final image for the next frame's finalImage0.
+  if (input != &frame) {
+    gl_.CopyImageSubData(input->colorTexture(), GL_TEXTURE_2D, 0, 0, 0, 0, final_->colorTexture(), GL_TEXTURE_2D, 0, 0, 0, 0, frame.width(),
+                         frame.height(), 1);
+    have_final_ = true;
+  }
+  context_.check("post stack");
+  return *input;
+}
+
+}  // namespace dusk::render

@@ -1,0 +1,6 @@
+#version 450 core
+// Exposure before the display view: the image times `scale` (2^-EV100 manually, or the
+// auto-exposure's adapted key / average luminance).
+#include "post/common.glsl"
+uniform float scale;
+void main() { fragment = vec4(inputAt(pixelUv()) * scale, 1.0); }
