@@ -8,3 +8,4 @@ out vec4 fragment;
 
 vec2 pixelUv() { return gl_FragCoord.xy / resolution; }
 vec3 inputAt(vec2 uv) { return texture(image0, uv).rgb; }
+vec3 inputHere() { return texelFetch(image0, ivec2(gl_FragCoord.xy), 0).rgb; }  // exactly this pixel

@@ -20,5 +20,5 @@ void main() {
   float gx = s[2] + 2.0 * s[5] + s[8] - s[0] - 2.0 * s[3] - s[6];
   float gy = s[6] + 2.0 * s[7] + s[8] - s[0] - 2.0 * s[1] - s[2];
   float edge = clamp(sensitivity * length(vec2(gx, gy)), 0.0, 1.0);
-  fragment = vec4(inputAt(uv) * (1.0 - strength * edge), 1.0);
+  fragment = vec4(inputHere() * (1.0 - strength * edge), 1.0);
 }

@@ -3,4 +3,4 @@
 // auto-exposure's adapted key / average luminance).
 #include "post/common.glsl"
 uniform float scale;
-void main() { fragment = vec4(inputAt(pixelUv()) * scale, 1.0); }
+void main() { fragment = vec4(inputHere() * scale, 1.0); }

@@ -5,6 +5,5 @@
 uniform sampler2D finalImage0;
 uniform float persistence;  // the previous final image's share
 void main() {
-  vec2 uv = pixelUv();
-  fragment = vec4(mix(inputAt(uv), texture(finalImage0, uv).rgb, persistence), 1.0);
+  fragment = vec4(mix(inputHere(), texelFetch(finalImage0, ivec2(gl_FragCoord.xy), 0).rgb, persistence), 1.0);
 }

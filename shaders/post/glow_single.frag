@@ -18,5 +18,5 @@ void main() {
       total += w;
     }
   }
-  fragment = vec4(inputAt(uv) + strength * sum / total, 1.0);
+  fragment = vec4(inputHere() + strength * sum / total, 1.0);
 }

@@ -16,5 +16,5 @@ void main() {
     sum += w * inputAt(uv + vec2(0.0, float(i) / resolution.y));
     total += w;
   }
-  fragment = vec4(texture(image1, uv).rgb + strength * sum / total, 1.0);
+  fragment = vec4(texelFetch(image1, ivec2(gl_FragCoord.xy), 0).rgb + strength * sum / total, 1.0);
 }

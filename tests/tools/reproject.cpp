@@ -1,3 +1,6 @@
+// dusk_test_reproject --log-average A.exr: exp(mean(log(max(luminance, 1e-6)))) of A's R, G, B
+// (Rec.709 weights), the auto-exposure's measure.
+//
 // dusk_test_reproject --motion A.exr B.exr: checks A's forward motion vectors (forward.u/v,
 // pixels, y up) against the motion of each terrain pixel of A into B computed here from A's Z and
 // both frames' matrices; prints the mean and largest difference in pixels and the pixel count.
@@ -79,6 +82,22 @@ int motionCheck(const Image& a, const Image& b) {
 }
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--log-average") {
+    try {
+      const Image a = dusk::io::readExr(argv[2]);
+      const size_t r = *a.channelIndex("R"), g = *a.channelIndex("G"), b = *a.channelIndex("B"), nc = a.channelCount();
+      double sum = 0;
+      for (size_t p = 0; p < a.pixelCount(); ++p) {
+        const float* px = &a.pixels[p * nc];
+        sum += std::log(std::max(0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b], 1e-6));
+      }
+      std::printf("%.6f\n", std::exp(sum / static_cast<double>(a.pixelCount())));
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
+      return 1;
+    }
+  }
   if (argc == 4 && std::string(argv[1]) == "--motion") {
     try {
       return motionCheck(dusk::io::readExr(argv[2]), dusk::io::readExr(argv[3]));
