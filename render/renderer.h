@@ -3,8 +3,9 @@
 // as a grid, normal map, material layers) for one time of day and camera pose, into a float
 // framebuffer read back as scene-linear RGBA plus Z (distance along the view axis, metres).
 //
-// With grass (render/scene/grass.h) and water (render/scene/water.h: a reflection pass first).
-// Not yet: motion blur, depth of field, the post stack.
+// With grass (render/scene/grass.h) and water (render/scene/water.h: a reflection pass first),
+// exact motion blur and depth of field over the samples (render/sequence/samples.h), motion
+// vectors, and the post stack (render/post/stack.h) after accumulation.
 #pragma once
 
 #include <filesystem>
