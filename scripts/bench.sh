@@ -99,4 +99,29 @@ PY
     (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$tmp/knob.yaml" --frames 8-40x8 --resolution 1280x720 --json --progress never) > "$tmp/knob.json"
     python3 -c "import json,sys; d=json.load(open(sys.argv[1])); p=d['per_frame_ms']['passes']; print(f'  {sys.argv[2]:>16}: grass {p[\"grass\"][\"wall\"]:.1f} ms, reflection {p[\"reflection\"][\"wall\"]:.1f} ms, water {p[\"water\"][\"wall\"]:.1f} ms, frame {d[\"per_frame_ms\"][\"total\"]:.0f} ms (target with both on < 1.6 s)')" "$tmp/knob.json" "$knob"
   done
+  # Accumulation: 8 samples against 8 times one (target: under 5% more per sample).
+  for n in 1 8; do
+    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render --frames 8-40x8 --resolution 1280x720 --samples $n --json --progress never) > "$tmp/s$n.json"
+  done
+  python3 - "$tmp/s1.json" "$tmp/s8.json" <<'PY'
+import json, sys
+one, eight = (json.load(open(p))["per_frame_ms"] for p in sys.argv[1:3])
+acc = eight["passes"]["accumulate"]["wall"] / 8
+print(f"  accumulation: 8 samples {eight['total']:.0f} ms a frame vs 1 sample {one['total']:.0f} ms ({eight['total'] / one['total']:.2f}x); "
+      f"the accumulation adds {acc:.1f} ms a sample = {100 * acc / one['total']:.1f}% of a 1-sample frame (target < 5%)")
+PY
+  # Every post effect's time at 1280x720, and the separable glow against the single-pass N² glow
+  # of the same radius (target: at least 5x faster).
+  sed -e 's/^  resolution: \[960, 540\].*/  resolution: [960, 540]\n  post: [{effect: glow, radius: 8.0}, {effect: glow_single, radius: 8.0}, {effect: depth_of_field}, {effect: ghosting}, {effect: edges}, {effect: underwater}, {effect: exposure, auto: 1.0}]/' \
+    configs/island.yaml > "$tmp/post.yaml"
+  grep -q "effect: glow_single" "$tmp/post.yaml"
+  (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$tmp/post.yaml" --frames 8-40x8 --resolution 1280x720 --json --progress never 2>/dev/null) > "$tmp/post.json"
+  python3 - "$tmp/post.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))["per_frame_ms"]["passes"]
+post = {k: v for k, v in p.items() if k.startswith("post.")}
+print("  post effects at 1280x720 (GL / wall ms): " + ", ".join(f"{k[5:]} {v['gl']:.1f} / {v['wall']:.1f}" for k, v in post.items()))
+g, s = post["post.glow"]["wall"], post["post.glow_single"]["wall"]
+print(f"  separable glow {g:.1f} ms vs single-pass N² glow {s:.1f} ms at radius 8: {s / g:.1f}x faster (target >= 5x)")
+PY
 fi
