@@ -5,3 +5,6 @@ add_golden_test(NAME render_times CONFIG scene.yaml THRESHOLDS thresholds.txt RE
 add_golden_test(NAME render_terrain CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_grass CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_water CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_motion_blur CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_depth_of_field CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_post CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
