@@ -1037,6 +1037,26 @@ PY
   variant manual "[{effect: exposure, ev100: 1.0}]" --frames 0
   oiiotool none/f.0.exr --ch R,G,B --mulc 0.5 -d half -o half.exr > /dev/null 2>&1
   run 0 diff manual/f.0.exr half.exr --channels R,G,B --fail 0.002 --failpercent 0 --hardfail 0.01
+  # Edges only darken, and strongly at the island's silhouette; underwater fogs the far sky to the
+  # water's colour.
+  variant edges "[{effect: edges, strength: 0.8}]" --frames 0
+  oiiotool edges/f.0.exr --ch R,G,B none/f.0.exr --ch R,G,B --sub --printstats > stats.txt 2>&1
+  python3 - stats.txt <<'PY' || fail "edges"
+import re, sys
+t = open(sys.argv[1]).read()
+mn = [float(x) for x in re.search(r"Stats Min: *([-0-9.eE+]+) ([-0-9.eE+]+) ([-0-9.eE+]+)", t).groups()]
+mx = [float(x) for x in re.search(r"Stats Max: *([-0-9.eE+]+) ([-0-9.eE+]+) ([-0-9.eE+]+)", t).groups()]
+print(f"edges: change {min(mn):.3f} .. {max(mx):.4f}")
+assert max(mx) <= 1e-3 and min(mn) < -0.2, (mn, mx)
+PY
+  variant under "[{effect: underwater, color: [0.02, 0.09, 0.1], visibility: 25.0}]" --frames 0
+  oiiotool under/f.0.exr --ch R,G,B --crop 20x10+70+0 --printstats > stats.txt 2>&1
+  python3 - stats.txt <<'PY' || fail "underwater"
+import re, sys
+avg = [float(x) for x in re.search(r"Stats Avg: *([-0-9.eE+]+) ([-0-9.eE+]+) ([-0-9.eE+]+)", open(sys.argv[1]).read()).groups()]
+print(f"underwater: the sky becomes {avg}")
+assert all(abs(a - b) < 0.01 for a, b in zip(avg, [0.02, 0.09, 0.1])), avg
+PY
   # Bad effects: exit 2 with what is allowed.
   sed -e "s|OUT|bad|" -e "s|  post: POST|  post: [{effect: bloom}]|" post.yaml > bad.yaml
   run 2 render bad.yaml -q

@@ -8,3 +8,4 @@ add_golden_test(NAME render_water CONFIG scene.yaml THRESHOLDS thresholds.txt RE
 add_golden_test(NAME render_motion_blur CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_depth_of_field CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_post CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_post_styles CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
