@@ -50,6 +50,8 @@ run() {
 contains() { grep -qF -- "$2" "$1" || { echo "--- $1:" >&2; cat "$1" >&2; fail "$1 lacks: $2"; }; }
 lacks() { ! grep -qF -- "$2" "$1" || { cat "$1" >&2; fail "$1 should not contain: $2"; }; }
 json() { python3 -c "import json,sys; d=json.load(open('$1')); $2" || fail "JSON check failed on $1: $2"; }
+# The scene file's bake part (everything before its render section).
+bake_section() { sed -n '1,/^render:/p' "$1" | sed '$d'; }
 no_temp_files() { [[ -z $(find "$1" -name '.*.tmp-*' 2>/dev/null) ]] || fail "temp files left in $1"; }
 
 two_assets() {
@@ -737,7 +739,7 @@ PY
 # shimmer, collapsed grass, the horizon without a seam, and bad grass/water keys.
 case_render_grass_water() {
   local grass="$SRC/tests/golden/render_grass/scene.yaml" water="$SRC/tests/golden/render_water/scene.yaml"
-  sed -n '1,/^render:/p' "$grass" | sed '$d' > base.yaml
+  bake_section "$grass" > base.yaml
   # The same config twice: the same bytes.
   for d in one two; do mkdir $d && (cd $d && "$DUSK" render "$grass" --resolution 160x90 --json > run.json) || fail "grass render $d failed"; done
   for f in 0 1; do cmp one/renders/grass.$f.exr two/renders/grass.$f.exr || fail "two renders of the grass scene differ (frame $f)"; done
@@ -810,7 +812,7 @@ assert max(eight) < 0.6, "8 samples still shimmer"
 assert sum(one) > 2 * sum(eight), "the control does not shimmer more: the test sees nothing"
 PY
   # The horizon: sky and sea meet without a seam (the rows either side within 5%).
-  sed -n '1,/^render:/p' "$water" | sed '$d' > wbase.yaml
+  bake_section "$water" > wbase.yaml
   { cat wbase.yaml; cat <<'YAML'
 render:
   resolution: [160, 90]
@@ -852,7 +854,7 @@ PY
 # frames independent of each other, motion-vector AOVs checked against the frames' matrices.
 case_render_camera_effects() {
   local water="$SRC/tests/golden/render_water/scene.yaml"
-  sed -n '1,/^render:/p' "$water" | sed '$d' > base.yaml
+  bake_section "$water" > base.yaml
   # Motion blur converges: a camera pan with a 180° shutter; N = 4, 16, 64 against N = 256.
   { cat base.yaml; cat <<'YAML'
 render:
@@ -963,7 +965,7 @@ PY
 # ghosting's recursion over 8 frames, auto-exposure's key, bad effects.
 case_render_post() {
   local water="$SRC/tests/golden/render_water/scene.yaml"
-  sed -n '1,/^render:/p' "$water" | sed '$d' > base.yaml
+  bake_section "$water" > base.yaml
   { cat base.yaml; cat <<'YAML'
 render:
   resolution: [160, 90]
