@@ -117,10 +117,16 @@ class FrameWriter {
     if (std::optional<Image> display = job.frame_images.preview()) {
       io::writeImage(settings_.preview->name(job.frame), *display, eight);
     } else {
-      Image linear = scene;
+      // The frame's colour, whatever the EXR's channel names, with the preview exposure.
+      Image linear;
+      linear.width = scene.width;
+      linear.height = scene.height;
+      linear.channels = {"R", "G", "B", "A"};
+      linear.pixels = job.frame_images.rgba;
       const float k = static_cast<float>(std::exp2(settings_.exposure));
       for (size_t p = 0; p < linear.pixelCount(); ++p) {
-        for (int c = 0; c < 3; ++c) linear.pixels[p * linear.channelCount() + c] *= k;
+        for (int c = 0; c < 3; ++c) linear.pixels[p * 4 + c] *= k;
+        linear.pixels[p * 4 + 3] = 1.0f;
       }
       io::writeImage(settings_.preview->name(job.frame), preview_->apply(linear), eight);
     }

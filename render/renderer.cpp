@@ -251,13 +251,29 @@ Image RenderedFrame::scene() const {
   Image img;
   img.width = width;
   img.height = height;
-  img.channels = {"R", "G", "B", "A", "Z"};
-  if (!motion.empty()) img.channels.insert(img.channels.end(), {"forward.u", "forward.v", "backward.u", "backward.v"});
+  if (blender_names) {
+    img.channels = {"ViewLayer.Combined.R", "ViewLayer.Combined.G", "ViewLayer.Combined.B", "ViewLayer.Combined.A", "ViewLayer.Depth.Z"};
+    if (!motion.empty()) img.channels.insert(img.channels.end(), {"ViewLayer.Vector.X", "ViewLayer.Vector.Y", "ViewLayer.Vector.Z", "ViewLayer.Vector.W"});
+  } else {
+    img.channels = {"R", "G", "B", "A", "Z"};
+    if (!motion.empty()) img.channels.insert(img.channels.end(), {"forward.u", "forward.v", "backward.u", "backward.v"});
+  }
   const size_t nc = img.channels.size();
   img.pixels.resize(img.pixelCount() * nc);
   for (size_t p = 0; p < img.pixelCount(); ++p) {
     float* o = &img.pixels[p * nc];
-    if (!motion.empty()) std::copy_n(&motion[p * 4], 4, o + 5);
+    if (!motion.empty()) {
+      const float* m = &motion[p * 4];  // forward u, v, backward u, v
+      if (blender_names) {
+        // Blender's Vector: xy from the previous position to this one, zw from this one to the next.
+        o[5] = -m[2];
+        o[6] = -m[3];
+        o[7] = m[0];
+        o[8] = m[1];
+      } else {
+        std::copy_n(m, 4, o + 5);
+      }
+    }
     for (int c = 0; c < 3; ++c) o[c] = rgba[p * 4 + c];
     o[3] = 1.0f;
     const double d = depth[p];
@@ -496,6 +512,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   out.width = s.width;
   out.height = s.height;
+  out.blender_names = s.blender_aov_names;
   out.depth = std::move(depth);
 
   auto& attributes = out.attributes;

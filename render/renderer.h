@@ -35,12 +35,15 @@ struct RenderedFrame {
   int width = 0, height = 0;
   std::vector<float> rgba, depth;  // row 0 at the top
   std::vector<float> motion;       // with motion vectors: forward u, v, backward u, v (pixels, y up)
+  bool blender_names = false;      // aov_names: blender
   std::vector<uint8_t> display;
   std::map<std::string, ImageAttribute> attributes;
   std::map<std::string, std::array<float, 16>> matrices;
   // R, G, B, A (= 1), Z (distance along the view axis in metres; the sky 65504) and, with
   // motion vectors, forward.u, forward.v, backward.u, backward.v (Nuke's motion channels: pixels
-  // to the next and the previous frame, y up), with the frame's attributes and matrices.
+  // to the next and the previous frame, y up), with the frame's attributes and matrices. With
+  // Blender's names instead: ViewLayer.Combined.R/G/B/A, ViewLayer.Depth.Z and ViewLayer.Vector.X-W
+  // (xy: the motion from the previous frame, zw: to the next), as its multilayer EXRs have them.
   Image scene() const;
   // The preview as 8-bit RGBA (values k / 255), if the renderer made one.
   std::optional<Image> preview() const;

@@ -63,6 +63,7 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
     mb->finish();
   }
   s.motion_vectors = r.boolean("motion_vectors", false);
+  s.blender_aov_names = r.choice("aov_names", {"nuke", "blender"}, "nuke") == "blender";
   if (r.has("post")) {
     for (const ConfigMap& e : r.maps("post")) {
       std::vector<std::string> names;

@@ -47,6 +47,7 @@ struct RenderSettings {
   ShutterSettings shutter;  // motion_blur: exact, over the samples
   LensSettings lens;        // depth_of_field: a thin lens, over the samples
   bool motion_vectors = false;  // screen-space motion vectors as extra EXR channels
+  bool blender_aov_names = false;  // aov_names: blender (multilayer names) instead of nuke
   std::vector<PostEffectSettings> post;  // the post-process stack, in order
   Timeline timeline = Timeline::day(5.5, 21.0, 48);  // frames and their times
   FramePattern output;

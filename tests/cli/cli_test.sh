@@ -949,6 +949,16 @@ PY
   read -r mean worst count < mv.txt
   echo "motion vectors vs matrices: mean $mean px, worst $worst px over $count pixels"
   python3 -c "assert $count > 1000 and $mean < 0.05 and $worst < 0.5" || fail "motion vectors are off: mean $mean px, worst $worst px"
+  # Blender's names: the same frame as multilayer channels, the Vector pass (previous -> this,
+  # this -> next) from the same motion.
+  sed 's|  motion_vectors: true|  motion_vectors: true\n  aov_names: blender|; s|mv/p|mvb/p|' mv.yaml > mvb.yaml
+  run 0 render mvb.yaml -q --frames 1
+  run 0 info mvb/p.1.exr --json
+  json out.txt "ch=set(c.split()[0] for c in d['parts'][0]['channels']); assert {'ViewLayer.Combined.R','ViewLayer.Depth.Z','ViewLayer.Vector.X','ViewLayer.Vector.W'} <= ch and 'R' not in ch, ch"
+  oiiotool mvb/p.1.exr --ch ViewLayer.Vector.Z,ViewLayer.Vector.W,ViewLayer.Vector.X,ViewLayer.Vector.Y --chnames forward.u,forward.v,backward.u,backward.v -o vb.exr > /dev/null 2>&1
+  oiiotool mv/p.1.exr --ch backward.u,backward.v --mulc -1 -o neg.exr > /dev/null 2>&1
+  oiiotool mv/p.1.exr --ch forward.u,forward.v neg.exr --chappend -o vn.exr > /dev/null 2>&1
+  run 0 diff vb.exr vn.exr --fail 0 --failpercent 0 --hardfail 0
   # Bad keys: exit 2 naming them.
   sed 's/  motion_blur: {shutter_angle: 180.0}/  motion_blur: {shutter_angle: 180.0, shutter: 0.5}/' pan.yaml > bad.yaml
   run 2 render bad.yaml -q
