@@ -744,6 +744,9 @@ case_render_grass_water() {
   for d in one two; do mkdir $d && (cd $d && "$DUSK" render "$grass" --resolution 160x90 --json > run.json) || fail "grass render $d failed"; done
   for f in 0 1; do cmp one/renders/grass.$f.exr two/renders/grass.$f.exr || fail "two renders of the grass scene differ (frame $f)"; done
   json one/run.json "p=d['per_frame_ms']['passes']; assert {'reflection','sky','terrain','grass','water'} <= set(p), p"
+  # EGL draws the same grass and water (within the golden thresholds: llvmpipe's JIT edges).
+  mkdir egl && (cd egl && "$DUSK" render "$grass" --resolution 160x90 --gl egl -q) || fail "EGL grass render failed"
+  run 0 diff egl/renders one/renders --failpercent 1 --hardfail 1000
   # Away and back: frame 2 is at frame 0's pose (same time): the same image, grass included.
   { cat base.yaml; cat <<'YAML'
 render:
