@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     }
   }
   if (argc != 3) {
-    std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr\n");
+    std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr | --log-average A.exr\n");
     return 2;
   }
   try {
