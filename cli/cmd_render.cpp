@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -171,6 +172,13 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (s.width < 16 || s.height < 16) throw usageError("--resolution: at least 16x16");
   }
   const int samples = options.samples > 0 ? options.samples : s.samples;
+  // Grass stands on the finest LOD level; where that level morphs toward the next (from 70% of its
+  // range), the terrain drops away from the blades' roots.
+  if (!s.grass.texture.empty() && 0.7 * s.lod_distance < 1.5 * s.grass.box) {
+    spdlog::warn("grass reaches {:.0f} m from the camera but the terrain's finest LOD level starts morphing at {:.0f} m: grass may float "
+                 "there; raise terrain.lod_distance to {:.0f} or lower grass.box",
+                 1.5 * s.grass.box, 0.7 * s.lod_distance, std::ceil(1.5 * s.grass.box / 0.7));
+  }
   for (const render::PostEffectSettings& e : s.post) {
     if (e.frameDependent()) {
       spdlog::warn("post effect {} depends on the previous frame: the frames render in order, and a frame range (or --resume) starts it "

@@ -674,12 +674,6 @@ case_render() {
   json out.txt "r=d['results'][0]; assert r['fail_percent'] > 5, r['fail_percent']"
 }
 
-# Terrain LOD: no popping. A patch switches level when its distance crosses a level's range, so
-# the LOD sees a slow dolly as the ranges moving past the patches; here the camera stands still
-# and lod_distance grows 0.5% per frame (40 frames, many level switches), which isolates the LOD
-# from the camera's own motion. The frame-to-frame change of Z (mean over the image of
-# min(|dZ|, 50 m)) must stay smooth: no frame exceeds the median of its neighbours by more than
-# 0.1 m. The same sweep with the geomorph taken out of the shader (--shader-dir) must fail it.
 # Render options: Blinn-Phong specular, a user heightmap file as the terrain, JPEG previews,
 # sample progress.
 case_render_options() {
@@ -839,6 +833,10 @@ worst = max(abs(a - b) / a for a, b in zip(sky, sea))
 print(f"horizon: sky row {sky}, sea row {sea}: {100 * worst:.1f}% apart")
 assert worst < 0.05
 PY
+  # Grass beyond the finest LOD level's unmorphed range: a warning naming the keys.
+  sed 's/  terrain: {stride: 1}/  terrain: {stride: 1, lod_distance: 50.0}/' back.yaml > lod.yaml
+  run 0 render lod.yaml --frames 0 --progress never
+  contains err.txt "raise terrain.lod_distance"
   # Bad keys: exit 2, naming the key and what is allowed.
   sed 's/  grass: {}/  grass: {density: 900.0}/' back.yaml > bad.yaml
   run 2 render bad.yaml -q
@@ -1081,6 +1079,7 @@ PY
   contains err.txt "radius"
 }
 
+# Terrain LOD: no popping in a slow camera dolly.
 case_render_lod_popping() {
   # A slow camera dolly (1.5 m a frame, 700 m from the terrain, 40 frames): between consecutive
   # frames, each terrain pixel of the later one is reprojected into the earlier one through the
