@@ -37,7 +37,13 @@ double gradientU(double e) {
 
 namespace {
 
-constexpr double kNear = 0.5, kFar = 20000.0;
+constexpr double kNear = kNearPlane, kFar = kFarPlane;
+
+// A camera pose's view matrix (world to camera) and projection.
+glm::dmat4 viewOf(const CameraPose& pose) {
+  return glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
+}
+glm::dmat4 projectionOf(const CameraPose& pose, double aspect) { return glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar); }
 
 // The LOD patch grid: (grid + 1)² vertices with integer coordinates, indexed for quads x quads.
 // A patch: `quads` x `quads` quads of a (grid + 1)² vertex grid, vertices (i, j, 0), and a skirt
@@ -305,8 +311,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   const TimeOfDay frame_time = s.timeline.at(frame);
   const Sun frame_sun = sunAt(s.sun, frame_time);
   const CameraPose frame_pose = gpu_->camera->at(static_cast<double>(frame));
-  const glm::dmat4 frame_view = glm::inverse(glm::translate(glm::dmat4(1.0), frame_pose.position) * glm::mat4_cast(frame_pose.orientation));
-  const glm::dmat4 frame_proj = glm::perspective(glm::radians(frame_pose.fov_deg), aspect, kNear, kFar);
+  const glm::dmat4 frame_view = viewOf(frame_pose), frame_proj = projectionOf(frame_pose, aspect);
   samples = std::max(samples, 1);
   if (samples > 1 && !gpu_->accumulation) gpu_->accumulation = std::make_unique<Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
   std::vector<float> depth;
@@ -323,12 +328,12 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   glm::dvec3 eye{0.0};  // of the sample's view (on the lens)
   std::vector<LodPatch> patches;
   const TerrainLod& lod = *gpu_->lod;
-  // A full-screen pass reading `source`'s colour into the bound target.
-  auto fullScreen = [&](const Program& program, const Framebuffer& source) {
+  // A full-screen pass reading `texture` (unit 0) into the bound target.
+  auto fullScreen = [&](const Program& program, GLuint texture) {
     gl.Disable(GL_DEPTH_TEST);
     gl.DepthMask(GL_FALSE);
     gl.UseProgram(program.id());
-    gl.BindTextureUnit(0, source.colorTexture());
+    gl.BindTextureUnit(0, texture);
     gl.BindVertexArray(gpu_->empty_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
   };
@@ -391,8 +396,8 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   wind = windAt(s.wind, seconds);
   // The LOD follows the pinhole eye in every view (the lens samples and the reflection too).
   patches = lod.select(pose.position);
-  const glm::dmat4 pinhole = glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
-  glm::dmat4 view = pinhole, p = glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar);
+  const glm::dmat4 pinhole = viewOf(pose);
+  glm::dmat4 view = pinhole, p = projectionOf(pose, aspect);
   if (s.lens.f_stop > 0) {
     const double radius = apertureRadius(focalLengthMm(pose.fov_deg, aspect, s.lens.sensor_width), s.lens.f_stop);
     lensView(pinhole, p, radius * fs.lens, pose.focus > 0 ? pose.focus : s.lens.focus_distance, view, p);
@@ -446,8 +451,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     clock.begin("motion");
     auto viewProjectionAt = [&](double frame_number) {
       const CameraPose c = gpu_->camera->at(frame_number);
-      const glm::dmat4 v = glm::inverse(glm::translate(glm::dmat4(1.0), c.position) * glm::mat4_cast(c.orientation));
-      return glm::mat4(glm::perspective(glm::radians(c.fov_deg), aspect, kNear, kFar) * v);
+      return glm::mat4(projectionOf(c, aspect) * viewOf(c));
     };
     const Program& mp = *gpu_->motion;
     const glm::mat4 inverse_vp = glm::inverse(glm::mat4(frame_proj * frame_view)), next = viewProjectionAt(frame + 1.0),
@@ -458,12 +462,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     const glm::vec3 e(frame_pose.position);
     gl.ProgramUniform3f(mp.id(), mp.uniform("camera_position"), e.x, e.y, e.z);
     gpu_->motion_fb->bind();
-    gl.Disable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_FALSE);
-    gl.UseProgram(mp.id());
-    gl.BindTextureUnit(0, gpu_->fb->depthTexture());
-    gl.BindVertexArray(gpu_->empty_vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    fullScreen(mp, gpu_->fb->depthTexture());
     clock.end();
   }
   if (samples > 1) {
@@ -476,7 +475,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_ONE, GL_ONE);
     gl.ProgramUniform1f(gpu_->accumulate->id(), gpu_->accumulate->uniform("weight"), 1.0f / static_cast<float>(samples));
-    fullScreen(*gpu_->accumulate, *gpu_->fb);
+    fullScreen(*gpu_->accumulate, gpu_->fb->colorTexture());
     gl.Disable(GL_BLEND);
     clock.end();
   }
@@ -500,7 +499,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
     clock.begin("display");
     gpu_->display_fb->bind();
-    fullScreen(*gpu_->display, result);
+    fullScreen(*gpu_->display, result.colorTexture());
     clock.end();
     context_.check("display preview");
     clock.addTo(timing_);

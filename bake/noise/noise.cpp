@@ -17,6 +17,16 @@ inline int wrap(int i, int p) {
   return r < 0 ? r + p : r;
 }
 
+// Worley's F1/F2 bookkeeping: d1 <= d2 are the two smallest squared distances seen so far.
+inline void keepTwoNearest(float d, float& d1, float& d2) {
+  if (d < d1) {
+    d2 = d1;
+    d1 = d;
+  } else if (d < d2) {
+    d2 = d;
+  }
+}
+
 inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
 // floor() for the float range of lattice coordinates, without the slow SSE2 emulation of std::floor.
@@ -267,12 +277,7 @@ WorleyResult WorleyNoise2::operator()(float x, float y) const {
       const float* pt = &points_[(static_cast<size_t>(cy) * px_ + wrap(ix + dx, px_)) * 2];
       float ex = dx + pt[0] - tx, ey = dy + pt[1] - ty;
       float d = ex * ex + ey * ey;
-      if (d < d1) {
-        d2 = d1;
-        d1 = d;
-      } else if (d < d2) {
-        d2 = d;
-      }
+      keepTwoNearest(d, d1, d2);
     }
   }
   return {std::sqrt(d1), std::sqrt(d2)};
@@ -308,12 +313,7 @@ WorleyResult WorleyNoise3::operator()(float x, float y, float z) const {
         const float* pt = &points_[(row + xs[dx + 1]) * 3];
         float ex = dx + pt[0] - tx, ey = dy + pt[1] - ty, ez = dz + pt[2] - tz;
         float d = ex * ex + ey * ey + ez * ez;
-        if (d < d1) {
-          d2 = d1;
-          d1 = d;
-        } else if (d < d2) {
-          d2 = d;
-        }
+        keepTwoNearest(d, d1, d2);
       }
     }
   }

@@ -10,8 +10,6 @@ namespace dusk::render {
 
 namespace {
 
-constexpr double kNearPlane = 0.5;  // the renderer's near plane (metres): nothing closer is in focus
-
 std::string assetOf(const ConfigMap& map, const char* key, const bake::BakeScene& scene, const std::vector<std::string>& generators,
                     const std::string& fallback) {
   std::string name = map.string(key, fallback);
@@ -65,9 +63,9 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   s.motion_vectors = r.boolean("motion_vectors", false);
   s.blender_aov_names = r.choice("aov_names", {"nuke", "blender"}, "nuke") == "blender";
   if (r.has("post")) {
+    std::vector<std::string> names;
+    for (const PostEffectSpec& spec : postEffects()) names.push_back(spec.name);
     for (const ConfigMap& e : r.maps("post")) {
-      std::vector<std::string> names;
-      for (const PostEffectSpec& spec : postEffects()) names.push_back(spec.name);
       PostEffectSettings effect;
       effect.name = e.choice("effect", names);
       for (const PostParam& param : findPostEffect(effect.name)->params) {

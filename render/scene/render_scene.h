@@ -41,6 +41,9 @@
 
 namespace dusk::render {
 
+// The renderer's depth range (metres): nothing nearer than kNearPlane is drawn (or can be in focus).
+inline constexpr double kNearPlane = 0.5, kFarPlane = 20000.0;
+
 struct RenderSettings {
   int width = 960, height = 540;
   int samples = 1;  // renders per frame, averaged (--samples overrides)

@@ -2,16 +2,9 @@
 // (the depth at the screen's centre, or a fixed distance), sampled with the report's half-circle
 // kernel with squared weights, first along x, then along y.
 #include "post/common.glsl"
-uniform sampler2D depth;
-uniform vec2 near_far;
 uniform float focus_distance;  // metres; 0: the depth at the centre of the screen
 uniform float radius;          // pixels of blur at full defocus
 uniform float range;           // metres of depth difference for full defocus
-
-float distanceAt(vec2 uv) {
-  float d = texture(depth, uv).r;
-  return d >= 1.0 ? near_far.y : near_far.x * near_far.y / (near_far.y - d * (near_far.y - near_far.x));
-}
 
 vec3 defocused(vec2 uv, vec2 axis) {
   float focus = focus_distance > 0.0 ? focus_distance : distanceAt(vec2(0.5));

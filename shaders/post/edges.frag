@@ -2,15 +2,9 @@
 // Edge detection: a Sobel filter over log depth and luminance; edges darkened by `strength`.
 #include "post/common.glsl"
 #include "common/color.glsl"
-uniform sampler2D depth;
-uniform vec2 near_far;
 uniform float strength;
 uniform float sensitivity;
-float signal(vec2 uv) {
-  float d = texture(depth, uv).r;
-  float z = d >= 1.0 ? near_far.y : near_far.x * near_far.y / (near_far.y - d * (near_far.y - near_far.x));
-  return log(z) + 4.0 * luminance(inputAt(uv));
-}
+float signal(vec2 uv) { return log(distanceAt(uv)) + 4.0 * luminance(inputAt(uv)); }
 void main() {
   vec2 uv = pixelUv(), px = 1.0 / resolution;
   float s[9];

@@ -81,77 +81,70 @@ int motionCheck(const Image& a, const Image& b) {
   return 0;
 }
 
-int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]) == "--log-average") {
-    try {
-      const Image a = dusk::io::readExr(argv[2]);
-      const size_t r = *a.channelIndex("R"), g = *a.channelIndex("G"), b = *a.channelIndex("B"), nc = a.channelCount();
-      double sum = 0;
-      for (size_t p = 0; p < a.pixelCount(); ++p) {
-        const float* px = &a.pixels[p * nc];
-        sum += std::log(std::max(0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b], 1e-6));
-      }
-      std::printf("%.6f\n", std::exp(sum / static_cast<double>(a.pixelCount())));
-      return 0;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
-      return 1;
-    }
+// exp(mean(log(max(luminance, 1e-6)))) of R, G, B.
+int logAverage(const Image& a) {
+  const size_t r = *a.channelIndex("R"), g = *a.channelIndex("G"), b = *a.channelIndex("B"), nc = a.channelCount();
+  double sum = 0;
+  for (size_t p = 0; p < a.pixelCount(); ++p) {
+    const float* px = &a.pixels[p * nc];
+    sum += std::log(std::max(0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b], 1e-6));
   }
-  if (argc == 4 && std::string(argv[1]) == "--motion") {
-    try {
-      return motionCheck(dusk::io::readExr(argv[2]), dusk::io::readExr(argv[3]));
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
-      return 1;
-    }
-  }
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr | --log-average A.exr\n");
-    return 2;
-  }
-  try {
-    const Image a = dusk::io::readExr(argv[1]), b = dusk::io::readExr(argv[2]);
-    if (a.width != b.width || a.height != b.height) throw dusk::runtimeError("the images differ in size");
-    const size_t za = *a.channelIndex("Z"), zb = *b.channelIndex("Z");
-    const glm::dmat4 b_view = columnVector(b, "worldToCamera"), b_ndc = columnVector(b, "worldToNDC");
-    const glm::dmat4 a_view = columnVector(a, "worldToCamera"), a_ndc = columnVector(a, "worldToNDC");
-    const glm::dmat4 b_proj = b_ndc * glm::inverse(b_view), b_world = glm::inverse(b_view);
-    const int w = b.width, h = b.height;
-    double sum = 0;
-    long count = 0;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const double z = b.at(x, y, zb);
-        if (z >= kSky) continue;
-        const glm::dvec4 world = worldOf(x, y, z, w, h, b_proj, b_world);
-        const glm::dvec4 clip = a_ndc * world;
-        if (clip.w <= 0) continue;
-        const double ax = (clip.x / clip.w + 1.0) * 0.5 * w, ay = (1.0 - clip.y / clip.w) * 0.5 * h;
-        if (ax < 0 || ay < 0 || ax >= w || ay >= h) continue;
-        const double expected = -(a_view * world).z;
-        const int px = static_cast<int>(ax), py = static_cast<int>(ay);
-        const double actual = a.at(px, py, za);
-        if (actual >= kSky) continue;
-        // Skip silhouettes, where the nearest pixel may lie on another surface: A's Z must be
-        // smooth around the pixel (within 2% over its 3x3 neighbourhood).
-        double lo = actual, hi = actual;
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const double n = a.at(std::clamp(px + dx, 0, w - 1), std::clamp(py + dy, 0, h - 1), za);
-            lo = std::min(lo, n);
-            hi = std::max(hi, n);
-          }
+  std::printf("%.6f\n", std::exp(sum / static_cast<double>(a.pixelCount())));
+  return 0;
+}
+
+// The mean clamped difference of B's terrain reprojected into A.
+int residual(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) throw dusk::runtimeError("the images differ in size");
+  const size_t za = *a.channelIndex("Z"), zb = *b.channelIndex("Z");
+  const glm::dmat4 b_view = columnVector(b, "worldToCamera"), b_ndc = columnVector(b, "worldToNDC");
+  const glm::dmat4 a_view = columnVector(a, "worldToCamera"), a_ndc = columnVector(a, "worldToNDC");
+  const glm::dmat4 b_proj = b_ndc * glm::inverse(b_view), b_world = glm::inverse(b_view);
+  const int w = b.width, h = b.height;
+  double sum = 0;
+  long count = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double z = b.at(x, y, zb);
+      if (z >= kSky) continue;
+      const glm::dvec4 world = worldOf(x, y, z, w, h, b_proj, b_world);
+      const glm::dvec4 clip = a_ndc * world;
+      if (clip.w <= 0) continue;
+      const double ax = (clip.x / clip.w + 1.0) * 0.5 * w, ay = (1.0 - clip.y / clip.w) * 0.5 * h;
+      if (ax < 0 || ay < 0 || ax >= w || ay >= h) continue;
+      const double expected = -(a_view * world).z;
+      const int px = static_cast<int>(ax), py = static_cast<int>(ay);
+      const double actual = a.at(px, py, za);
+      if (actual >= kSky) continue;
+      // Skip silhouettes, where the nearest pixel may lie on another surface: A's Z must be
+      // smooth around the pixel (within 10% over its 3x3 neighbourhood).
+      double lo = actual, hi = actual;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const double n = a.at(std::clamp(px + dx, 0, w - 1), std::clamp(py + dy, 0, h - 1), za);
+          lo = std::min(lo, n);
+          hi = std::max(hi, n);
         }
-        if (hi - lo > 0.1 * actual) continue;
-        sum += std::min(std::abs(actual - expected), 50.0);
-        ++count;
       }
+      if (hi - lo > 0.1 * actual) continue;
+      sum += std::min(std::abs(actual - expected), 50.0);
+      ++count;
     }
-    std::printf("%.6f %ld\n", count ? sum / static_cast<double>(count) : 0.0, count);
-    return 0;
+  }
+  std::printf("%.6f %ld\n", count ? sum / static_cast<double>(count) : 0.0, count);
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "";
+  try {
+    if (argc == 3 && mode == "--log-average") return logAverage(dusk::io::readExr(argv[2]));
+    if (argc == 4 && mode == "--motion") return motionCheck(dusk::io::readExr(argv[2]), dusk::io::readExr(argv[3]));
+    if (argc == 3 && mode.rfind("--", 0) != 0) return residual(dusk::io::readExr(argv[1]), dusk::io::readExr(argv[2]));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
     return 1;
   }
+  std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr | --log-average A.exr\n");
+  return 2;
 }
