@@ -1,4 +1,4 @@
-// dusk diff A B: compare two images, two frame sequences or two directories (see bake/core/compare.h).
+// dusk diff A B: compare two images, two frame sequences or two directories (see dusk/diff/compare.h).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
@@ -11,15 +11,15 @@
 #include <regex>
 #include <set>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/compare.h"
-#include "bake/core/error.h"
-#include "bake/core/flip.h"
-#include "bake/core/frames.h"
-#include "bake/core/parallel.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/image_io.h"
-#include "cli/commands.h"
+#include "dusk/atomic_file.h"
+#include "dusk/diff/compare.h"
+#include "dusk/error.h"
+#include "dusk/diff/flip.h"
+#include "dusk/frames.h"
+#include "dusk/parallel.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/image_io.h"
+#include "commands.h"
 
 namespace dusk::cli {
 
@@ -83,18 +83,18 @@ struct PairResult {
   fs::path a, b;
   std::string missing;  // "A" or "B" when the file is absent on that side
   std::string error;    // unreadable input
-  CompareResult compare;
-  std::vector<std::pair<std::string, CompareResult>> parts;  // multi-part EXRs, per part
+  diff::CompareResult compare;
+  std::vector<std::pair<std::string, diff::CompareResult>> parts;  // multi-part EXRs, per part
   std::string note;
-  std::optional<FlipResult> flip;
-  Verdict verdict = Verdict::kPass;
+  std::optional<diff::FlipResult> flip;
+  diff::Verdict verdict = diff::Verdict::kPass;
   std::vector<std::string> problems;
   double seconds = 0;
 };
 
 struct Job {
   const DiffOptions& options;
-  CompareOptions compare;
+  diff::CompareOptions compare;
   int flip_jobs = 1;
 };
 
@@ -110,10 +110,10 @@ void writeDiffImage(const fs::path& out, const Image& a, const Image& b, const P
       img.channels = {"Y"};
       img.pixels = r.flip->map;
     } else {
-      img = flipColorMap(*r.flip);
+      img = diff::flipColorMap(*r.flip);
     }
   } else {
-    img = differenceImage(a, b, job.compare, job.options.out_scale);
+    img = diff::differenceImage(a, b, job.compare, job.options.out_scale);
     if (out.extension() != ".exr") {
       // 8/16-bit formats: RGB (or the single channel) of the difference, no alpha.
       std::vector<std::string> keep;
@@ -147,23 +147,23 @@ void compareParts(const Job& job, PairResult& r, const std::optional<fs::path>& 
   for (const auto& p : pb) nb.push_back(p.name);
   if (na != nb) {
     r.compare.comparable = false;
-    r.verdict = Verdict::kFail;
+    r.verdict = diff::Verdict::kFail;
     r.problems.push_back(fmt::format("part mismatch: A has {} parts ({}), B has {} ({})", na.size(), fmt::join(na, ","), nb.size(), fmt::join(nb, ",")));
     return;
   }
-  std::vector<CompareResult> results;
+  std::vector<diff::CompareResult> results;
   for (size_t i = 0; i < pa.size(); ++i) {
-    results.push_back(compareImages(pa[i].image, pb[i].image, job.compare));
+    results.push_back(diff::compareImages(pa[i].image, pb[i].image, job.compare));
     r.parts.emplace_back(na[i], results.back());
   }
-  r.compare = combineParts(results, na, job.options.thresholds);
+  r.compare = diff::combineParts(results, na, job.options.thresholds);
   r.verdict = r.compare.verdict;
   r.problems = r.compare.problems;
   if (job.options.flip) r.note = fmt::format("FLIP skipped: it compares single-part images, this file has {} parts", pa.size());
   if (out && r.compare.comparable) {
     if (out->extension() == ".exr") {
       std::vector<io::ExrPart> diffs;
-      for (size_t i = 0; i < pa.size(); ++i) diffs.push_back({na[i], differenceImage(pa[i].image, pb[i].image, job.compare, job.options.out_scale)});
+      for (size_t i = 0; i < pa.size(); ++i) diffs.push_back({na[i], diff::differenceImage(pa[i].image, pb[i].image, job.compare, job.options.out_scale)});
       io::ExrOptions half;
       half.half = true;
       AtomicFile file(*out);
@@ -187,7 +187,7 @@ PairResult comparePair(const Job& job, const std::string& name, const fs::path& 
   bool has_a = fs::exists(a, ec), has_b = fs::exists(b, ec);
   if (!has_a || !has_b) {
     r.missing = !has_a ? "A" : "B";
-    r.verdict = Verdict::kFail;
+    r.verdict = diff::Verdict::kFail;
     r.problems.push_back(fmt::format("missing in {}: {}", r.missing, (!has_a ? a : b).string()));
     return r;
   }
@@ -199,7 +199,7 @@ PairResult comparePair(const Job& job, const std::string& name, const fs::path& 
     }
   } catch (const Error& e) {
     r.error = e.what();
-    r.verdict = Verdict::kFail;
+    r.verdict = diff::Verdict::kFail;
     r.problems.push_back(r.error);
     return r;
   }
@@ -210,29 +210,29 @@ PairResult comparePair(const Job& job, const std::string& name, const fs::path& 
     ia = fa.get();
   } catch (const Error& e) {
     r.error = e.what();
-    r.verdict = Verdict::kFail;
+    r.verdict = diff::Verdict::kFail;
     r.problems.push_back(r.error);
     return r;
   }
-  r.compare = compareImages(ia, ib, job.compare);
+  r.compare = diff::compareImages(ia, ib, job.compare);
   r.verdict = r.compare.verdict;
   r.problems = r.compare.problems;
   const DiffOptions& o = job.options;
   if (o.flip && r.compare.comparable) {
     bool hdr = o.flip_mode == "hdr" || (o.flip_mode == "auto" && isHdrInput(ia));
-    FlipOptions fo;
+    diff::FlipOptions fo;
     fo.ppd = o.ppd;
     fo.tonemapper = o.tonemapper;
     fo.jobs = job.flip_jobs;
-    std::vector<float> ra = linearRgb(ia, !isHdrInput(ia)), rb = linearRgb(ib, !isHdrInput(ib));
+    std::vector<float> ra = diff::linearRgb(ia, !isHdrInput(ia)), rb = diff::linearRgb(ib, !isHdrInput(ib));
     if (job.compare.scale != 1.0) {
       for (float& v : ra) v = static_cast<float>(v * job.compare.scale);
       for (float& v : rb) v = static_cast<float>(v * job.compare.scale);
     }
     // B is the reference (the golden), A the test image.
-    r.flip = hdr ? flipHdr(rb, ra, ia.width, ia.height, fo) : flipLdr(rb, ra, ia.width, ia.height, fo);
+    r.flip = hdr ? diff::flipHdr(rb, ra, ia.width, ia.height, fo) : diff::flipLdr(rb, ra, ia.width, ia.height, fo);
     if (r.flip->mean > o.flip_fail) {
-      r.verdict = Verdict::kFail;
+      r.verdict = diff::Verdict::kFail;
       r.problems.push_back(fmt::format("mean FLIP {:.5f} over --flip-fail {}", r.flip->mean, o.flip_fail));
     }
   }
@@ -242,15 +242,15 @@ PairResult comparePair(const Job& job, const std::string& name, const fs::path& 
 }
 
 nlohmann::json toJson(const PairResult& r) {
-  nlohmann::json j = {{"name", r.name}, {"a", r.a.string()}, {"b", r.b.string()}, {"verdict", verdictName(r.verdict)},
+  nlohmann::json j = {{"name", r.name}, {"a", r.a.string()}, {"b", r.b.string()}, {"verdict", diff::verdictName(r.verdict)},
                       {"problems", r.problems}, {"seconds", r.seconds}};
   if (!r.missing.empty()) j["missing_in"] = r.missing;
   if (!r.error.empty()) j["error"] = r.error;
-  const CompareResult& c = r.compare;
+  const diff::CompareResult& c = r.compare;
   if (r.missing.empty() && r.error.empty() && c.comparable) {
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(v > 0 ? "inf" : "-inf"); };
     nlohmann::json per = nlohmann::json::array();
-    for (const ChannelResult& ch : c.per_channel) {
+    for (const diff::ChannelResult& ch : c.per_channel) {
       per.push_back({{"channel", ch.name}, {"mean", ch.mean}, {"rms", ch.rms}, {"max", ch.max}, {"max_x", ch.max_x},
                      {"max_y", ch.max_y}, {"nonfinite", ch.nonfinite}});
     }
@@ -273,7 +273,7 @@ nlohmann::json toJson(const PairResult& r) {
   if (!r.parts.empty()) {
     j["parts"] = nlohmann::json::array();
     for (const auto& [name, pc] : r.parts) {
-      j["parts"].push_back({{"name", name}, {"verdict", verdictName(pc.verdict)}, {"mean", pc.mean}, {"max", pc.max},
+      j["parts"].push_back({{"name", name}, {"verdict", diff::verdictName(pc.verdict)}, {"mean", pc.mean}, {"max", pc.max},
                             {"fail_pixels", pc.nfail}, {"warn_pixels", pc.nwarn}});
     }
   }
@@ -292,10 +292,10 @@ nlohmann::json toJson(const PairResult& r) {
 std::string valuesText(const std::vector<float>& v) { return fmt::format("({:.6g})", fmt::join(v, ", ")); }
 
 std::string detailText(const PairResult& r, const DiffOptions& o) {
-  std::string s = fmt::format("{}: {} vs {}\n", verdictName(r.verdict), r.a.string(), r.b.string());
-  const CompareResult& c = r.compare;
+  std::string s = fmt::format("{}: {} vs {}\n", diff::verdictName(r.verdict), r.a.string(), r.b.string());
+  const diff::CompareResult& c = r.compare;
   if (r.missing.empty() && r.error.empty() && c.comparable) {
-    const CompareThresholds& t = o.thresholds;
+    const diff::CompareThresholds& t = o.thresholds;
     s += fmt::format("  {}x{}, channels {}\n", c.width, c.height, fmt::join(c.channels, ","));
     s += fmt::format("  mean error {:.6g}, RMS {:.6g}, PSNR {}\n", c.mean, c.rms,
                      std::isfinite(c.psnr) ? fmt::format("{:.2f} dB", c.psnr) : "inf");
@@ -308,7 +308,7 @@ std::string detailText(const PairResult& r, const DiffOptions& o) {
       s += fmt::format("  NaN/Inf: {} pixels in A, {} in B, {} differing\n", c.nonfinite_a, c.nonfinite_b, c.nonfinite_pixels);
     }
     if (c.per_channel.size() > 1) {
-      for (const ChannelResult& ch : c.per_channel) {
+      for (const diff::ChannelResult& ch : c.per_channel) {
         s += fmt::format("    {:<4} mean {:.6g}, RMS {:.6g}, max {:.6g} at ({}, {}){}\n", ch.name, ch.mean, ch.rms, ch.max,
                          ch.max_x, ch.max_y, ch.nonfinite ? fmt::format(", {} NaN/Inf", ch.nonfinite) : "");
       }
@@ -319,16 +319,16 @@ std::string detailText(const PairResult& r, const DiffOptions& o) {
                      r.flip->mean, r.flip->median, r.flip->max);
   }
   if (!r.note.empty()) s += fmt::format("  {}\n", r.note);
-  for (const std::string& p : r.problems) s += fmt::format("  {}: {}\n", verdictName(r.verdict), p);
+  for (const std::string& p : r.problems) s += fmt::format("  {}: {}\n", diff::verdictName(r.verdict), p);
   return s;
 }
 
 std::string lineText(const PairResult& r) {
   if (!r.missing.empty()) return fmt::format("{:<4}  {}  (missing in {})\n", "FAIL", r.name, r.missing);
   if (!r.error.empty()) return fmt::format("{:<4}  {}  ({})\n", "FAIL", r.name, r.error);
-  const CompareResult& c = r.compare;
-  if (!c.comparable) return fmt::format("{:<4}  {}  ({})\n", verdictName(r.verdict), r.name, fmt::join(r.problems, "; "));
-  return fmt::format("{:<4}  {}  mean {:.3g}  max {:.3g}  fail {} px ({:.3g}%){}\n", verdictName(r.verdict), r.name, c.mean,
+  const diff::CompareResult& c = r.compare;
+  if (!c.comparable) return fmt::format("{:<4}  {}  ({})\n", diff::verdictName(r.verdict), r.name, fmt::join(r.problems, "; "));
+  return fmt::format("{:<4}  {}  mean {:.3g}  max {:.3g}  fail {} px ({:.3g}%){}\n", diff::verdictName(r.verdict), r.name, c.mean,
                      c.max, c.nfail, c.failPercent(), r.flip ? fmt::format("  FLIP mean {:.4f}", r.flip->mean) : "");
 }
 
@@ -368,7 +368,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
   Job job{o, {}, global.effectiveJobs()};
   job.compare.thresholds = o.thresholds;
   job.compare.channels = o.channels;
-  job.compare.alpha = o.alpha == "ignore" ? AlphaMode::kIgnore : o.alpha == "premultiply" ? AlphaMode::kPremultiply : AlphaMode::kCompare;
+  job.compare.alpha = o.alpha == "ignore" ? diff::AlphaMode::kIgnore : o.alpha == "premultiply" ? diff::AlphaMode::kPremultiply : diff::AlphaMode::kCompare;
   job.compare.scale = o.scale;
   job.compare.jobs = global.effectiveJobs();
 
@@ -426,7 +426,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
 
   bool unreadable = false;
   size_t counts[3] = {0, 0, 0};
-  Verdict overall = Verdict::kPass;
+  diff::Verdict overall = diff::Verdict::kPass;
   for (const PairResult& r : results) {
     unreadable |= !r.error.empty();
     ++counts[static_cast<int>(r.verdict)];
@@ -435,7 +435,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
   if (mode == "pair" && unreadable) throw runtimeError(results[0].error);
 
   if (global.json) {
-    nlohmann::json j = {{"mode", mode}, {"verdict", verdictName(overall)},
+    nlohmann::json j = {{"mode", mode}, {"verdict", diff::verdictName(overall)},
                         {"thresholds", {{"fail", o.thresholds.fail}, {"failpercent", o.thresholds.failpercent},
                                         {"hardfail", o.thresholds.hardfail}, {"warn", o.thresholds.warn},
                                         {"warnpercent", o.thresholds.warnpercent},
@@ -456,7 +456,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
         if (r.missing == "A") missing_a.push_back(r.name);
         if (r.missing == "B") missing_b.push_back(r.name);
       }
-      text += fmt::format("{}: {} {} compared: {} PASS, {} WARN, {} FAIL{}{}\n", verdictName(overall), results.size(),
+      text += fmt::format("{}: {} {} compared: {} PASS, {} WARN, {} FAIL{}{}\n", diff::verdictName(overall), results.size(),
                           mode == "sequence" ? "frames" : "files", counts[0], counts[1], counts[2],
                           missing_a.empty() ? "" : fmt::format("; missing in A: {}", fmt::join(missing_a, ", ")),
                           missing_b.empty() ? "" : fmt::format("; missing in B: {}", fmt::join(missing_b, ", ")));
@@ -464,7 +464,7 @@ int runDiff(const GlobalOptions& global, DiffOptions& o) {
     std::fputs(text.c_str(), stdout);
   }
   if (unreadable) return static_cast<int>(ExitCode::kRuntime);
-  return overall == Verdict::kFail ? static_cast<int>(ExitCode::kDifference) : 0;
+  return overall == diff::Verdict::kFail ? static_cast<int>(ExitCode::kDifference) : 0;
 }
 
 }  // namespace dusk::cli

@@ -6,14 +6,14 @@
 #include <cstring>
 #include <fstream>
 
-#include "bake/core/error.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/gltf.h"
-#include "bake/io/image_io.h"
+#include "dusk/error.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/gltf.h"
+#include "dusk/io/image_io.h"
 #ifdef DUSK_HAVE_RENDER
-#include "render/gl/context.h"
+#include "dusk/gl/context.h"
 #endif
-#include "cli/commands.h"
+#include "commands.h"
 
 namespace dusk::cli {
 
@@ -100,8 +100,8 @@ int glInfo(const GlobalOptions& global, const InfoOptions& options) {
   (void)options;
   throw runtimeError("this dusk was built without the renderer (DUSK_BUILD_RENDER=OFF)");
 #else
-  render::GlBackend backend = render::parseGlBackend(options.gl.empty() || options.gl[0].empty() ? "osmesa" : options.gl[0]);
-  render::GlInfo info = render::GlContext::create(backend)->info();
+  gl::GlBackend backend = gl::parseGlBackend(options.gl.empty() || options.gl[0].empty() ? "osmesa" : options.gl[0]);
+  gl::GlInfo info = gl::GlContext::create(backend)->info();
   if (global.json) {
     nlohmann::json out = {{"backend", info.backend}, {"platform", info.platform}, {"vendor", info.vendor},
                           {"renderer", info.renderer}, {"version", info.version}, {"glsl_version", info.glsl_version}};

@@ -13,15 +13,15 @@
 #include <set>
 #include <thread>
 
-#include "bake/core/error.h"
-#include "bake/core/frames.h"
-#include "bake/core/hash.h"
-#include "bake/core/version.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/image_io.h"
-#include "cli/commands.h"
-#include "render/output/preview.h"
-#include "render/renderer.h"
+#include "dusk/error.h"
+#include "dusk/frames.h"
+#include "dusk/hash.h"
+#include "dusk/version.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/image_io.h"
+#include "commands.h"
+#include "dusk/output/preview.h"
+#include "dusk/render/renderer.h"
 
 namespace dusk::cli {
 
@@ -52,7 +52,7 @@ class FrameWriter {
   // gpu_previews: the renderer makes the previews; otherwise the writer applies OpenColorIO.
   FrameWriter(const render::RenderSettings& s, std::map<std::string, ImageAttribute> common, bool gpu_previews)
       : settings_(s), common_(std::move(common)) {
-    if (s.preview && !gpu_previews) preview_ = std::make_unique<render::Preview>(s.view);
+    if (s.preview && !gpu_previews) preview_ = std::make_unique<output::Preview>(s.view);
     // Two writers: encoding a frame (ZIP and PNG deflate) costs about as much as rendering one.
     for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { run(); });
   }
@@ -134,7 +134,7 @@ class FrameWriter {
   }
   const render::RenderSettings& settings_;
   std::map<std::string, ImageAttribute> common_;
-  std::unique_ptr<render::Preview> preview_;
+  std::unique_ptr<output::Preview> preview_;
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<Job> queue_;
@@ -161,7 +161,7 @@ bool complete(const render::RenderSettings& s, int frame) {
 int runRender(const GlobalOptions& global, const RenderOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   ConfigDocument doc = options.scene ? loadConfigFile(*options.scene) : bake::defaultScene();
-  bake::BakeScene scene = bake::readBakeScene(doc);
+  bake::BakeScene scene = bake::readBakeScene(doc, kOtherSections);
   render::RenderSettings s = render::readRenderSettings(doc, scene);
   if (!options.resolution.empty()) {
     static const std::regex kRes("([0-9]{1,5})x([0-9]{1,5})");
@@ -179,7 +179,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
                  "there; raise terrain.lod_distance to {:.0f} or lower grass.box",
                  1.5 * s.grass.box, 0.7 * s.lod_distance, std::ceil(1.5 * s.grass.box / 0.7));
   }
-  for (const render::PostEffectSettings& e : s.post) {
+  for (const post::PostEffectSettings& e : s.post) {
     if (e.frameDependent()) {
       spdlog::warn("post effect {} depends on the previous frame: the frames render in order, and a frame range (or --resume) starts it "
                    "afresh at its first frame",
@@ -193,7 +193,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     frames = parseFrameRange(options.frames, "--frames");
     if (frames.back() >= s.timeline.frames()) throw usageError(fmt::format("--frames {}: the sequence has frames 0-{}", options.frames, s.timeline.frames() - 1));
   }
-  if (s.preview) render::Preview check(s.view);  // a bad view is a usage error before any work
+  if (s.preview) output::Preview check(s.view);  // a bad view is a usage error before any work
 
   // Bake what the render needs (cached assets are only checked).
   std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
@@ -201,11 +201,11 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (!optional->empty()) needed.push_back(*optional);
   }
   const std::vector<size_t> order = bake::bakeOrder(scene, needed);
-  bake::AssetStore store(global.cache ? *global.cache : bake::defaultCacheDir());
-  std::vector<bake::StoreEntry> entries;
+  store::AssetStore store(global.cache ? *global.cache : store::defaultCacheDir());
+  std::vector<store::StoreEntry> entries;
   {
     Progress progress(ProgressMode::kOff, order.size());  // the render progress line follows
-    entries = bakeAll(store, scene, order, false, global.effectiveJobs(), progress);
+    entries = bake::bakeAll(store, scene, order, false, global.effectiveJobs(), progress);
   }
   render::AssetFiles files;
   for (size_t k = 0; k < order.size(); ++k) {
@@ -219,7 +219,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (ec) throw runtimeError(fmt::format("cannot create the output directory {}: {}", dir.string(), ec.message()));
   }
 
-  auto context = render::GlContext::create(render::parseGlBackend(options.gl));
+  auto context = gl::GlContext::create(gl::parseGlBackend(options.gl));
   render::Renderer renderer(*context, s, files, options.shader_dir);
   std::map<std::string, ImageAttribute> common = {{"dusk_version", std::string(kVersion)},
                                                   {"config_xxh3", hashBytes(doc.text).hex()},
@@ -229,7 +229,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   size_t rendered = 0, skipped = 0;
   double render_seconds = 0;
   const auto sequence_start = std::chrono::steady_clock::now();
-  render::FrameTiming timing;  // summed over the rendered frames
+  gl::FrameTiming timing;  // summed over the rendered frames
   for (long f : frames) {
     const std::string name = fmt::format("frame {}", f);
     if (options.resume && complete(s, static_cast<int>(f))) {

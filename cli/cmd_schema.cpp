@@ -1,6 +1,6 @@
 // dusk schema [--markdown]: the generator parameter reference, from the registry itself.
-#include "bake/gen/registry.h"
-#include "cli/commands.h"
+#include "dusk/gen/registry.h"
+#include "commands.h"
 
 namespace dusk::cli {
 
@@ -11,9 +11,9 @@ void addSchemaCommand(CLI::App& app, SchemaOptions& options) {
 
 int runSchema(const GlobalOptions& global, const SchemaOptions& options) {
   if (options.markdown && !global.json) {
-    std::fputs(bake::schemaMarkdown().c_str(), stdout);
+    std::fputs(gen::schemaMarkdown().c_str(), stdout);
   } else {
-    std::fputs((bake::schemaJson().dump(2) + "\n").c_str(), stdout);
+    std::fputs((gen::schemaJson().dump(2) + "\n").c_str(), stdout);
   }
   return 0;
 }

@@ -4,10 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bake/core/compare.h"
-#include "bake/core/progress.h"
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
+#include "dusk/diff/compare.h"
+#include "dusk/progress.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
 
 #include <filesystem>
 #include <optional>
@@ -15,6 +16,9 @@
 #include <vector>
 
 namespace dusk::cli {
+
+// The top-level sections of a scene file besides `bake` (and `seed`), each read by its stage.
+inline const std::vector<std::string> kOtherSections = {"render"};
 
 // Options shared by every subcommand (accepted before or after the subcommand name).
 struct GlobalOptions {
@@ -35,10 +39,6 @@ struct BakeOptions {
 };
 void addBakeCommand(CLI::App& app, BakeOptions& options);
 int runBake(const GlobalOptions& global, const BakeOptions& options);
-
-// Bakes scene.assets[order...] into store (see cmd_bake.cpp); entries in the same order.
-std::vector<bake::StoreEntry> bakeAll(const bake::AssetStore& store, const bake::BakeScene& scene, const std::vector<size_t>& order,
-                                      bool force, int jobs, Progress& progress);
 
 struct RenderOptions {
   std::optional<std::filesystem::path> scene;
@@ -62,7 +62,7 @@ int runInfo(const GlobalOptions& global, const InfoOptions& options);
 
 struct DiffOptions {
   std::string a, b;
-  CompareThresholds thresholds;
+  diff::CompareThresholds thresholds;
   std::vector<std::string> channels;
   std::string alpha = "compare";
   double scale = 1.0;
@@ -94,9 +94,5 @@ struct SchemaOptions {
 };
 void addSchemaCommand(CLI::App& app, SchemaOptions& options);
 int runSchema(const GlobalOptions& global, const SchemaOptions& options);
-
-// "1.2 KiB", "3.4 MiB"; "12 ms", "1.23 s".
-std::string formatBytes(uint64_t bytes);
-std::string formatSeconds(double seconds);
 
 }  // namespace dusk::cli

@@ -1,5 +1,5 @@
 // dusk: the command line. Parses arguments (CLI11), sets up logging, runs one subcommand and maps
-// every outcome onto the documented exit codes (see ExitCode in bake/core/error.h).
+// every outcome onto the documented exit codes (see ExitCode in dusk/error.h).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -9,11 +9,11 @@
 #include <optional>
 #include <thread>
 
-#include "bake/core/config.h"
-#include "bake/core/error.h"
-#include "bake/core/log.h"
-#include "bake/core/version.h"
-#include "cli/commands.h"
+#include "dusk/config.h"
+#include "dusk/error.h"
+#include "dusk/log.h"
+#include "dusk/version.h"
+#include "commands.h"
 
 namespace dusk::cli {
 
@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     std::fprintf(stderr, "dusk: error: %s\n", e.what());
     return static_cast<int>(e.exitCode());
+  } catch (const std::logic_error& e) {  // a precondition of dusk's own code (or a library's) broken: a bug
+    std::fflush(stdout);
+    std::fprintf(stderr, "dusk: error: internal error: %s (a bug in dusk: please report it)\n", e.what());
+    return static_cast<int>(dusk::ExitCode::kInternal);
   } catch (const std::exception& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "dusk: error: %s\n", e.what());

@@ -1,4 +1,4 @@
-#include "render/renderer.h"
+#include "dusk/render/renderer.h"
 
 #include <fmt/format.h>
 
@@ -9,21 +9,21 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/gen/terrain.h"
-#include "bake/io/draco_io.h"
-#include "bake/io/exr_io.h"
-#include "render/gl/framebuffer.h"
-#include "render/gl/mesh.h"
-#include "render/gl/texture.h"
-#include "render/gl/shader.h"
-#include "render/output/preview.h"
-#include "render/post/stack.h"
-#include "render/scene/grass.h"
-#include "render/scene/water.h"
-#include "render/sequence/samples.h"
-#include "render/terrain_lod.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/gen/terrain.h"
+#include "dusk/io/draco_io.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/gl/framebuffer.h"
+#include "dusk/gl/mesh.h"
+#include "dusk/gl/texture.h"
+#include "dusk/gl/shader.h"
+#include "dusk/output/preview.h"
+#include "dusk/post/stack.h"
+#include "dusk/scene/grass.h"
+#include "dusk/scene/water.h"
+#include "dusk/sequence/samples.h"
+#include "dusk/scene/terrain_lod.h"
 
 namespace dusk::render {
 
@@ -40,17 +40,17 @@ namespace {
 constexpr double kNear = kNearPlane, kFar = kFarPlane;
 
 // A camera pose's view matrix (world to camera) and projection.
-glm::dmat4 viewOf(const CameraPose& pose) {
+glm::dmat4 viewOf(const sequence::CameraPose& pose) {
   return glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
 }
-glm::dmat4 projectionOf(const CameraPose& pose, double aspect) { return glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar); }
+glm::dmat4 projectionOf(const sequence::CameraPose& pose, double aspect) { return glm::perspective(glm::radians(pose.fov_deg), aspect, kNear, kFar); }
 
 // The LOD patch grid: (grid + 1)² vertices with integer coordinates, indexed for quads x quads.
 // A patch: `quads` x `quads` quads of a (grid + 1)² vertex grid, vertices (i, j, 0), and a skirt
 // around it: each border vertex once more as (i, j, 1), which terrain.vert lowers, joined to the
 // border by a strip of quads. The skirt hides the pinholes that float rounding and the geomorph
 // can leave where patches of two levels meet (8 · quads triangles).
-void uploadPatchGrid(GpuMesh& mesh, const GlApi& gl, int grid, int quads) {
+void uploadPatchGrid(gl::GpuMesh& mesh, const gl::GlApi& gl, int grid, int quads) {
   std::vector<float> v;
   for (int j = 0; j <= grid; ++j) {
     for (int i = 0; i <= grid; ++i) v.insert(v.end(), {static_cast<float>(i), static_cast<float>(j), 0.0f});
@@ -90,21 +90,21 @@ const std::filesystem::path& fileOf(const AssetFiles& assets, const std::string&
 }  // namespace
 
 struct Renderer::Gpu {
-  std::unique_ptr<Program> sky, terrain, accumulate, display, motion;
-  std::unique_ptr<Framebuffer> fb, accumulation, display_fb, motion_fb;
+  std::unique_ptr<gl::Program> sky, terrain, accumulate, display, motion;
+  std::unique_ptr<gl::Framebuffer> fb, accumulation, display_fb, motion_fb;
   GLuint empty_vao = 0;  // full-screen triangles come from gl_VertexID
-  GpuMesh dome, full, quadrant;
-  std::unique_ptr<TerrainLod> lod;
-  std::unique_ptr<CameraPath> camera;
-  TerrainMaps maps;
-  std::unique_ptr<GrassPass> grass;
-  std::unique_ptr<WaterPass> water;
-  std::unique_ptr<PostStack> post;
+  gl::GpuMesh dome, full, quadrant;
+  std::unique_ptr<scene::TerrainLod> lod;
+  std::unique_ptr<sequence::CameraPath> camera;
+  scene::TerrainMaps maps;
+  std::unique_ptr<scene::GrassPass> grass;
+  std::unique_ptr<scene::WaterPass> water;
+  std::unique_ptr<post::PostStack> post;
   GLuint frame_depth = 0;  // the pinhole sample's depth, for the post stack
   GLuint gradient = 0, stars = 0, normals = 0, albedo = 0, detail = 0, clouds = 0, heights = 0;
   static constexpr int kMaxPasses = 16;
   GLuint stamps[2 * kMaxPasses] = {};  // timestamps: each pass's start and end
-  const GlApi* gl = nullptr;
+  const gl::GlApi* gl = nullptr;
   ~Gpu() {
     if (!gl) return;
     GLuint t[] = {gradient, stars, normals, albedo, detail, clouds, heights, frame_depth};
@@ -114,31 +114,31 @@ struct Renderer::Gpu {
   }
 };
 
-Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles& assets, const std::optional<std::filesystem::path>& shader_dir)
+Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetFiles& assets, const std::optional<std::filesystem::path>& shader_dir)
     : context_(context), settings_(s), gpu_(std::make_unique<Gpu>()) {
-  const GlApi& gl = context.gl();
+  const gl::GlApi& gl = context.gl();
   gpu_->gl = &gl;
   gl.CreateQueries(GL_TIMESTAMP, 2 * Gpu::kMaxPasses, gpu_->stamps);
-  gpu_->sky = std::make_unique<Program>(context, "sky.vert", "sky.frag", shader_dir);
-  gpu_->terrain = std::make_unique<Program>(context, "terrain.vert", "terrain.frag", shader_dir);
-  gpu_->fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA32F);
-  gpu_->camera = std::make_unique<CameraPath>(s.camera);
+  gpu_->sky = std::make_unique<gl::Program>(context, "sky.vert", "sky.frag", shader_dir);
+  gpu_->terrain = std::make_unique<gl::Program>(context, "terrain.vert", "terrain.frag", shader_dir);
+  gpu_->fb = std::make_unique<gl::Framebuffer>(context, s.width, s.height, GL_RGBA32F);
+  gpu_->camera = std::make_unique<sequence::CameraPath>(s.camera);
   gl.CreateVertexArrays(1, &gpu_->empty_vao);
-  gpu_->accumulate = std::make_unique<Program>(context, "fullscreen.vert", "accumulate.frag", shader_dir);
+  gpu_->accumulate = std::make_unique<gl::Program>(context, "fullscreen.vert", "accumulate.frag", shader_dir);
   gl.ProgramUniform1i(gpu_->accumulate->id(), gpu_->accumulate->uniform("image0"), 0);
   if (s.motion_vectors) {
-    gpu_->motion = std::make_unique<Program>(context, "fullscreen.vert", "motion.frag", shader_dir);
-    gpu_->motion_fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA32F, false);
+    gpu_->motion = std::make_unique<gl::Program>(context, "fullscreen.vert", "motion.frag", shader_dir);
+    gpu_->motion_fb = std::make_unique<gl::Framebuffer>(context, s.width, s.height, GL_RGBA32F, false);
     gl.ProgramUniform1i(gpu_->motion->id(), gpu_->motion->uniform("depth_texture"), 0);
     gl.ProgramUniform2f(gpu_->motion->id(), gpu_->motion->uniform("viewport"), static_cast<float>(s.width), static_cast<float>(s.height));
   }
   // Previews on the GPU when OpenColorIO's transform is plain GLSL (no LUT textures).
   if (s.preview) {
-    const std::string ocio = Preview(s.view).glsl();
+    const std::string ocio = output::Preview(s.view).glsl();
     if (!ocio.empty()) {
-      gpu_->display = std::make_unique<Program>(context, "fullscreen.vert", "display.frag", shader_dir,
-                                                GeneratedSources{{"generated/ocio_display.glsl", ocio}});
-      gpu_->display_fb = std::make_unique<Framebuffer>(context, s.width, s.height, GL_RGBA8, false);
+      gpu_->display = std::make_unique<gl::Program>(context, "fullscreen.vert", "display.frag", shader_dir,
+                                                gl::GeneratedSources{{"generated/ocio_display.glsl", ocio}});
+      gpu_->display_fb = std::make_unique<gl::Framebuffer>(context, s.width, s.height, GL_RGBA8, false);
       const GLuint dp = gpu_->display->id();
       gl.ProgramUniform1i(dp, gpu_->display->uniform("image0"), 0);
       gl.ProgramUniform1f(dp, gpu_->display->uniform("exposure_scale"), static_cast<float>(std::exp2(s.exposure)));
@@ -149,29 +149,29 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
   gpu_->dome.upload(gl, &dome.mesh.positions[0].x, dome.mesh.positions.size() * 3, 3, dome.mesh.indices);
   // Terrain: the heightmap as an R32F texture, drawn through the quadtree LOD.
-  bake::Heightmap height = bake::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
+  io::Heightmap height = io::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
   gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->heights);
   gl.TextureStorage2D(gpu_->heights, 1, GL_R32F, height.width, height.height);
   gl.TextureSubImage2D(gpu_->heights, 0, 0, 0, height.width, height.height, GL_RED, GL_FLOAT, height.z.data());
   const auto [lo_it, hi_it] = std::minmax_element(height.z.begin(), height.z.end());
-  gpu_->lod = std::make_unique<TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride, s.grid, s.lod_distance);
+  gpu_->lod = std::make_unique<scene::TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride, s.grid, s.lod_distance);
   uploadPatchGrid(gpu_->full, gl, s.grid, s.grid);
   uploadPatchGrid(gpu_->quadrant, gl, s.grid, s.grid / 2);
 
-  gpu_->gradient = texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
+  gpu_->gradient = gl::texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
                              GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
   const auto& star_files = assets.at(s.stars);
   if (star_files.size() < 2) throw runtimeError(fmt::format("the star asset {} has no equirect map: set equirect_width > 0", s.stars));
-  gpu_->stars = texture2D(gl, io::readExr(star_files[1]), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
-  gpu_->normals = texture2D(gl, io::readExr(fileOf(assets, s.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
+  gpu_->stars = gl::texture2D(gl, io::readExr(star_files[1]), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
+  gpu_->normals = gl::texture2D(gl, io::readExr(fileOf(assets, s.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
                             GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-  gpu_->maps = TerrainMaps{gpu_->heights, gpu_->normals, height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride};
+  gpu_->maps = scene::TerrainMaps{gpu_->heights, gpu_->normals, height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride};
   // Materials: the four layers as texture arrays (albedo and detail normals), mipmapped.
   std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.materials, 0, "materials"));
   std::vector<const Image*> layer_images;
   for (const io::ExrPart& part : layers) layer_images.push_back(&part.image);
-  gpu_->albedo = textureArray(gl, layer_images, {"albedo.R", "albedo.G", "albedo.B"}, GL_RGBA16F);
-  gpu_->detail = textureArray(gl, layer_images, {"normal.X", "normal.Y", "normal.Z"}, GL_RGBA16F);
+  gpu_->albedo = gl::textureArray(gl, layer_images, {"albedo.R", "albedo.G", "albedo.B"}, GL_RGBA16F);
+  gpu_->detail = gl::textureArray(gl, layer_images, {"normal.X", "normal.Y", "normal.Z"}, GL_RGBA16F);
   // Layer heights (metres) and specular, from the heightmap's range and the materials' attributes.
   const GLuint tp = gpu_->terrain->id();
   const float hi = height.z.empty() ? 1.0f : std::max(1.0f, *std::max_element(height.z.begin(), height.z.end()));
@@ -189,7 +189,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("blinn"), s.blinn ? 1 : 0);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
-  setTerrainUniforms(gl, *gpu_->terrain, gpu_->maps, 6);
+  scene::setTerrainUniforms(gl, *gpu_->terrain, gpu_->maps, 6);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("albedo"), 1);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("detail"), 2);
   const GLuint sp = gpu_->sky->id();
@@ -223,17 +223,17 @@ Renderer::Renderer(GlContext& context, const RenderSettings& s, const AssetFiles
   // Grass where the terrain is grass: from halfway into the grass layer's blend to where snow begins.
   if (!s.grass.texture.empty()) {
     const Image blades = io::readExr(fileOf(assets, s.grass.texture, 0, "grass"));
-    gpu_->grass = std::make_unique<GrassPass>(context, s.grass, static_cast<uint64_t>(s.wind.seed), blades, gpu_->maps,
+    gpu_->grass = std::make_unique<scene::GrassPass>(context, s.grass, static_cast<uint64_t>(s.wind.seed), blades, gpu_->maps,
                                               grass_start + 0.5 * grass_blend, snow_start, shader_dir);
   }
   if (!s.water.normals.empty()) {
     std::vector<io::ExrPart> frames = io::readExrParts(fileOf(assets, s.water.normals, 0, "water normals"));
     std::vector<const Image*> images;
     for (const io::ExrPart& f : frames) images.push_back(&f.image);
-    gpu_->water = std::make_unique<WaterPass>(context, s.water, images, gpu_->maps, s.width, s.height, shader_dir);
+    gpu_->water = std::make_unique<scene::WaterPass>(context, s.water, images, gpu_->maps, s.width, s.height, shader_dir);
   }
   if (!s.post.empty()) {
-    gpu_->post = std::make_unique<PostStack>(context, s.post, s.width, s.height, shader_dir);
+    gpu_->post = std::make_unique<post::PostStack>(context, s.post, s.width, s.height, shader_dir);
     gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->frame_depth);
     gl.TextureStorage2D(gpu_->frame_depth, 1, GL_DEPTH_COMPONENT32F, s.width, s.height);
     gl.TextureParameteri(gpu_->frame_depth, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -304,32 +304,32 @@ std::optional<Image> RenderedFrame::preview() const {
 }
 
 RenderedFrame Renderer::render(int frame, int samples, const std::function<void(int)>& on_sample) {
-  const GlApi& gl = context_.gl();
+  const gl::GlApi& gl = context_.gl();
   const RenderSettings& s = settings_;
   const double aspect = static_cast<double>(s.width) / s.height;
   // The frame's own instant (its attributes, the AOVs' reference).
-  const TimeOfDay frame_time = s.timeline.at(frame);
-  const Sun frame_sun = sunAt(s.sun, frame_time);
-  const CameraPose frame_pose = gpu_->camera->at(static_cast<double>(frame));
+  const sequence::TimeOfDay frame_time = s.timeline.at(frame);
+  const light::Sun frame_sun = light::sunAt(s.sun, frame_time);
+  const sequence::CameraPose frame_pose = gpu_->camera->at(static_cast<double>(frame));
   const glm::dmat4 frame_view = viewOf(frame_pose), frame_proj = projectionOf(frame_pose, aspect);
   samples = std::max(samples, 1);
-  if (samples > 1 && !gpu_->accumulation) gpu_->accumulation = std::make_unique<Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
+  if (samples > 1 && !gpu_->accumulation) gpu_->accumulation = std::make_unique<gl::Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
   std::vector<float> depth;
   size_t triangles = 0, patch_count = 0;
   const auto clock_start = std::chrono::steady_clock::now();
-  timing_ = FrameTiming{};
+  timing_ = gl::FrameTiming{};
   // What a sample sees, at its own time: everything animated (camera, sun, clouds, wind, water)
   // is evaluated there, so all of it blurs. The passes below read these.
-  TimeOfDay time;
-  Sun sun;
-  CameraPose pose;
-  WindState wind{};
+  sequence::TimeOfDay time;
+  light::Sun sun;
+  sequence::CameraPose pose;
+  sequence::WindState wind{};
   double seconds = 0;
   glm::dvec3 eye{0.0};  // of the sample's view (on the lens)
-  std::vector<LodPatch> patches;
-  const TerrainLod& lod = *gpu_->lod;
+  std::vector<scene::LodPatch> patches;
+  const scene::TerrainLod& lod = *gpu_->lod;
   // A full-screen pass reading `texture` (unit 0) into the bound target.
-  auto fullScreen = [&](const Program& program, GLuint texture) {
+  auto fullScreen = [&](const gl::Program& program, GLuint texture) {
     gl.Disable(GL_DEPTH_TEST);
     gl.DepthMask(GL_FALSE);
     gl.UseProgram(program.id());
@@ -348,7 +348,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     const GLuint sp = gpu_->sky->id();
     gl.UseProgram(sp);
     gl.ProgramUniformMatrix4fv(sp, gpu_->sky->uniform("rotation_projection"), 1, GL_FALSE, glm::value_ptr(rotation_projection));
-    setLightUniforms(gl, *gpu_->sky, sun, eye);
+    scene::setLightUniforms(gl, *gpu_->sky, sun, eye);
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
     gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
                         static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
@@ -366,7 +366,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.UseProgram(tp);
     gl.ProgramUniformMatrix4fv(tp, gpu_->terrain->uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     gl.ProgramUniform4f(tp, gpu_->terrain->uniform("clip_plane"), clip.x, clip.y, clip.z, clip.w);
-    setLightUniforms(gl, *gpu_->terrain, sun, eye);
+    scene::setLightUniforms(gl, *gpu_->terrain, sun, eye);
     gl.BindTextureUnit(0, gpu_->normals);
     gl.BindTextureUnit(1, gpu_->albedo);
     gl.BindTextureUnit(2, gpu_->detail);
@@ -376,7 +376,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     gl.ProgramUniform1f(tp, gpu_->terrain->uniform("lod_distance"), static_cast<float>(lod.range(0)));
     triangles = 0;
     patch_count = patches.size();
-    for (const LodPatch& lp : patches) {
+    for (const scene::LodPatch& lp : patches) {
       gl.ProgramUniform2f(tp, origin, static_cast<float>(lp.x), static_cast<float>(lp.z));
       gl.ProgramUniform1f(tp, quad, static_cast<float>(lod.stride() << lp.level));
       gl.ProgramUniform1i(tp, level, lp.level);
@@ -384,26 +384,26 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
       triangles += static_cast<size_t>(2 * lp.quads * lp.quads + 8 * lp.quads);
     }
   };
-  const std::vector<FrameSample> schedule = frameSamples(samples, s.shutter, s.lens);
+  const std::vector<sequence::FrameSample> schedule = sequence::frameSamples(samples, s.shutter, s.lens);
   for (int sample = 0; sample < samples; ++sample) {
   if (on_sample) on_sample(sample);
-  const FrameSample& fs = schedule[static_cast<size_t>(sample)];
+  const sequence::FrameSample& fs = schedule[static_cast<size_t>(sample)];
   const double t = static_cast<double>(frame) + fs.time;
   time = s.timeline.at(t);
-  sun = sunAt(s.sun, time);
+  sun = light::sunAt(s.sun, time);
   pose = gpu_->camera->at(t);
   seconds = time.seconds;
-  wind = windAt(s.wind, seconds);
+  wind = sequence::windAt(s.wind, seconds);
   // The LOD follows the pinhole eye in every view (the lens samples and the reflection too).
   patches = lod.select(pose.position);
   const glm::dmat4 pinhole = viewOf(pose);
   glm::dmat4 view = pinhole, p = projectionOf(pose, aspect);
   if (s.lens.f_stop > 0) {
-    const double radius = apertureRadius(focalLengthMm(pose.fov_deg, aspect, s.lens.sensor_width), s.lens.f_stop);
-    lensView(pinhole, p, radius * fs.lens, pose.focus > 0 ? pose.focus : s.lens.focus_distance, view, p);
+    const double radius = sequence::apertureRadius(sequence::focalLengthMm(pose.fov_deg, aspect, s.lens.sensor_width), s.lens.f_stop);
+    sequence::lensView(pinhole, p, radius * fs.lens, pose.focus > 0 ? pose.focus : s.lens.focus_distance, view, p);
   }
-  p = shiftedProjection(p, 2.0 * fs.pixel.x / s.width, 2.0 * fs.pixel.y / s.height);
-  PassView pass_view;
+  p = sequence::shiftedProjection(p, 2.0 * fs.pixel.x / s.width, 2.0 * fs.pixel.y / s.height);
+  scene::PassView pass_view;
   pass_view.view = view;
   pass_view.projection = p;
   pass_view.eye = eye = glm::dvec3(glm::inverse(view)[3]);
@@ -412,13 +412,13 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   pass_view.seconds = seconds;
   pass_view.sun = sun;
   pass_view.wind = wind;
-  PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+  gl::PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
   if (gpu_->water) {
     // The scene mirrored about the water plane, above it only (the reflection's handedness flips:
     // nothing here is culled by winding).
     clock.begin("reflection");
     gpu_->water->reflection().bind();
-    const glm::dmat4 mirrored = mirroredView(view, s.water.level);
+    const glm::dmat4 mirrored = scene::mirroredView(view, s.water.level);
     drawSky(mirrored, p);
     gl.Enable(GL_CLIP_DISTANCE0);
     drawTerrain(glm::mat4(p * mirrored), glm::vec4(0.0f, 1.0f, 0.0f, -static_cast<float>(s.water.level)));
@@ -450,10 +450,10 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     // previous frame's cameras.
     clock.begin("motion");
     auto viewProjectionAt = [&](double frame_number) {
-      const CameraPose c = gpu_->camera->at(frame_number);
+      const sequence::CameraPose c = gpu_->camera->at(frame_number);
       return glm::mat4(projectionOf(c, aspect) * viewOf(c));
     };
-    const Program& mp = *gpu_->motion;
+    const gl::Program& mp = *gpu_->motion;
     const glm::mat4 inverse_vp = glm::inverse(glm::mat4(frame_proj * frame_view)), next = viewProjectionAt(frame + 1.0),
                     previous = viewProjectionAt(frame - 1.0);
     gl.ProgramUniformMatrix4fv(mp.id(), mp.uniform("inverse_view_projection"), 1, GL_FALSE, glm::value_ptr(inverse_vp));
@@ -487,16 +487,16 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     timing_.readback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
   }
   }
-  const Framebuffer* accumulated = samples > 1 ? gpu_->accumulation.get() : gpu_->fb.get();
+  const gl::Framebuffer* accumulated = samples > 1 ? gpu_->accumulation.get() : gpu_->fb.get();
   if (gpu_->post) {
-    PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+    gl::PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
     accumulated = &gpu_->post->apply(*accumulated, gpu_->frame_depth, frame_time.seconds, s.timeline.frameSeconds(), kNear, kFar, clock);
     clock.addTo(timing_);
   }
-  const Framebuffer& result = *accumulated;
+  const gl::Framebuffer& result = *accumulated;
   RenderedFrame out;
   if (gpu_->display) {
-    PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
+    gl::PassClock clock(gl, gpu_->stamps, Gpu::kMaxPasses);
     clock.begin("display");
     gpu_->display_fb->bind();
     fullScreen(*gpu_->display, result.colorTexture());
@@ -515,13 +515,13 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   out.depth = std::move(depth);
 
   auto& attributes = out.attributes;
-  const WindState frame_wind = windAt(s.wind, frame_time.seconds);
+  const sequence::WindState frame_wind = sequence::windAt(s.wind, frame_time.seconds);
   attributes["frame"] = frame;
   attributes["terrain_patches"] = static_cast<int>(patch_count);
   attributes["samples"] = samples;
   attributes["terrain_triangles"] = static_cast<int>(triangles);
   if (frame_time.utc_seconds) {
-    attributes["utc"] = formatUtc(*frame_time.utc_seconds);
+    attributes["utc"] = sequence::formatUtc(*frame_time.utc_seconds);
     // Local mean solar time at the observer's longitude.
     attributes["time_of_day"] = static_cast<float>(std::fmod(frame_time.hours + s.sun.observer.longitude_deg / 15.0 + 48.0, 24.0));
   } else {

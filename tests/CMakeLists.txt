@@ -1,6 +1,6 @@
 # Test-only tools the CLI tests call.
 add_executable(dusk_test_reproject tools/reproject.cpp)
-target_link_libraries(dusk_test_reproject PRIVATE dusk_bake dusk_warnings)
+target_link_libraries(dusk_test_reproject PRIVATE dusk_io dusk_warnings)
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(golden)

@@ -1,16 +1,16 @@
 // Tileable cloud noise volumes. See cloud_volume.h.
-#include "bake/gen/cloud_volume.h"
+#include "dusk/gen/cloud_volume.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "bake/core/parallel.h"
-#include "bake/io/exr_io.h"
-#include "bake/noise/noise.h"
-#include "bake/noise/random.h"
+#include "dusk/parallel.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/noise/noise.h"
+#include "dusk/noise/random.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 namespace {
 
@@ -380,4 +380,4 @@ Generator cloudVolumeGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

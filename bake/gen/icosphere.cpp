@@ -1,6 +1,6 @@
 // Geodesic spheres by subdivision of an icosahedron. See icosphere.h.
 // References: the report in shared/seed (4.2.1); H. Kenner, "Geodesic Math and How to Use It", 1976.
-#include "bake/gen/icosphere.h"
+#include "dusk/gen/icosphere.h"
 
 #include <fmt/format.h>
 
@@ -12,12 +12,12 @@
 
 #include <glm/geometric.hpp>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/io/draco_io.h"
-#include "bake/io/gltf.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/io/draco_io.h"
+#include "dusk/io/gltf.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 namespace {
 
 using DVec3 = glm::dvec3;
@@ -232,4 +232,4 @@ Generator icosphereGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

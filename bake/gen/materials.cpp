@@ -1,17 +1,17 @@
 // Terrain material layers, grass blades and water normals. See materials.h.
-#include "bake/gen/materials.h"
+#include "dusk/gen/materials.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "bake/core/hash.h"
-#include "bake/core/parallel.h"
-#include "bake/io/exr_io.h"
-#include "bake/noise/noise.h"
-#include "bake/noise/random.h"
+#include "dusk/hash.h"
+#include "dusk/parallel.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/noise/noise.h"
+#include "dusk/noise/random.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 namespace {
 
@@ -304,4 +304,4 @@ Generator waterNormalsGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

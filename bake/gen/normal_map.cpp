@@ -1,14 +1,14 @@
 // Normal maps from heightmaps. See normal_map.h.
-#include "bake/gen/normal_map.h"
+#include "dusk/gen/normal_map.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "bake/core/parallel.h"
-#include "bake/io/exr_io.h"
+#include "dusk/parallel.h"
+#include "dusk/io/exr_io.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 Image normalMap(const Heightmap& h, const NormalMapParams& p) {
   Image out;
@@ -89,7 +89,7 @@ Generator normalMapGenerator() {
   };
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
-    Heightmap h = readHeightmap(ctx.inputs.at("heightmap"));
+    Heightmap h = io::readHeightmap(ctx.inputs.at("heightmap"));
     NormalMapParams p;
     p.method = j["method"];
     p.convention = j["convention"];
@@ -119,4 +119,4 @@ Generator normalMapGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -1,16 +1,16 @@
-#include "bake/gen/registry.h"
+#include "dusk/gen/registry.h"
 
 #include <fmt/format.h>
 
-#include "bake/gen/cloud_volume.h"
-#include "bake/gen/icosphere.h"
-#include "bake/gen/materials.h"
-#include "bake/gen/normal_map.h"
-#include "bake/gen/sky_gradient.h"
-#include "bake/gen/star_field.h"
-#include "bake/gen/terrain.h"
+#include "dusk/gen/cloud_volume.h"
+#include "dusk/gen/icosphere.h"
+#include "dusk/gen/materials.h"
+#include "dusk/gen/normal_map.h"
+#include "dusk/gen/sky_gradient.h"
+#include "dusk/gen/star_field.h"
+#include "dusk/gen/terrain.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> kAll = {icosphereGenerator(),        starFieldGenerator(),    cloudVolumeGenerator(),
@@ -124,4 +124,4 @@ nlohmann::json schemaJson() {
   return out;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

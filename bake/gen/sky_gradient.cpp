@@ -1,13 +1,13 @@
 // The sky colour gradient. See sky_gradient.h.
-#include "bake/gen/sky_gradient.h"
+#include "dusk/gen/sky_gradient.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "bake/io/exr_io.h"
+#include "dusk/io/exr_io.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 namespace {
 
@@ -106,4 +106,4 @@ Generator skyGradientGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

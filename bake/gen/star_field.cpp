@@ -1,15 +1,15 @@
 // Star textures. See star_field.h.
-#include "bake/gen/star_field.h"
+#include "dusk/gen/star_field.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "bake/io/exr_io.h"
-#include "bake/noise/random.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/noise/random.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 namespace {
 
@@ -150,4 +150,4 @@ Generator starFieldGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -1,58 +1,26 @@
 // Terrain: island heightmaps, imported heightmaps and terrain meshes. See terrain.h.
-#include "bake/gen/terrain.h"
+#include "dusk/gen/terrain.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/core/hash.h"
-#include "bake/core/parallel.h"
-#include "bake/io/draco_io.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/gltf.h"
-#include "bake/io/image_io.h"
-#include "bake/noise/noise.h"
-#include "bake/noise/random.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/hash.h"
+#include "dusk/parallel.h"
+#include "dusk/io/draco_io.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/gltf.h"
+#include "dusk/io/heightmap.h"
+#include "dusk/io/image_io.h"
+#include "dusk/noise/noise.h"
+#include "dusk/noise/random.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
 
 namespace fs = std::filesystem;
-
-Image heightmapImage(const Heightmap& h) {
-  Image img;
-  img.width = h.width;
-  img.height = h.height;
-  img.channels = {"Y"};
-  img.pixels = h.z;
-  float lo = h.z.empty() ? 0 : h.z[0], hi = lo;
-  for (float v : h.z) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  img.attributes = {{"kind", std::string("heightmap")}, {"texel_size", h.texel_size}, {"units", std::string("m")},
-                    {"height_min", lo}, {"height_max", hi}};
-  return img;
-}
-
-Heightmap readHeightmap(const fs::path& path) {
-  Image img = io::readExr(path);
-  auto kind = img.attributes.find("kind");
-  auto texel = img.attributes.find("texel_size");
-  if (kind == img.attributes.end() || std::get_if<std::string>(&kind->second) == nullptr ||
-      std::get<std::string>(kind->second) != "heightmap" || texel == img.attributes.end() ||
-      std::get_if<float>(&texel->second) == nullptr || img.channels != std::vector<std::string>{"Y"}) {
-    throw runtimeError(fmt::format("{} is not a dusk heightmap (one Y channel, dusk:kind heightmap, dusk:texel_size)", path.string()));
-  }
-  Heightmap h;
-  h.width = img.width;
-  h.height = img.height;
-  h.texel_size = std::get<float>(texel->second);
-  h.z = std::move(img.pixels);
-  return h;
-}
 
 namespace {
 
@@ -331,7 +299,7 @@ Generator terrainMeshGenerator() {
   };
   g.outputs = [](const Params&) { return std::vector<std::string>{"drc", "glb"}; };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
-    Heightmap h = readHeightmap(ctx.inputs.at("heightmap"));
+    Heightmap h = io::readHeightmap(ctx.inputs.at("heightmap"));
     const int stride = j["stride"];
     if (stride >= h.width || stride >= h.height) {
       throw runtimeError(fmt::format("stride {} leaves less than two samples of a {}x{} heightmap", stride, h.width, h.height));
@@ -350,4 +318,4 @@ Generator terrainMeshGenerator() {
   return g;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -1,11 +1,11 @@
-#include "bake/io/draco_io.h"
+#include "dusk/io/draco_io.h"
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 #include <fmt/format.h>
 
-#include "bake/core/error.h"
+#include "dusk/error.h"
 
 namespace dusk::io {
 namespace {

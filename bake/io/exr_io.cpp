@@ -1,4 +1,4 @@
-#include "bake/io/exr_io.h"
+#include "dusk/io/exr_io.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfCompressionAttribute.h>
@@ -27,8 +27,8 @@
 #include <array>
 #include <thread>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
 
 namespace dusk::io {
 

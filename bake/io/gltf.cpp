@@ -1,4 +1,4 @@
-#include "bake/io/gltf.h"
+#include "dusk/io/gltf.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -7,9 +7,9 @@
 
 #include <glm/common.hpp>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/core/version.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/version.h"
 
 namespace dusk::io {
 namespace {

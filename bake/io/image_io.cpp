@@ -1,4 +1,4 @@
-#include "bake/io/image_io.h"
+#include "dusk/io/image_io.h"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
@@ -8,10 +8,10 @@
 #include <fstream>
 #include <mutex>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/oiio_plugin.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/oiio_plugin.h"
 
 namespace dusk::io {
 

@@ -1,5 +1,5 @@
 // libdusk_oiio.so: OpenImageIO behind the OiioPlugin table. See oiio_plugin.h.
-#include "bake/io/oiio_plugin.h"
+#include "dusk/io/oiio_plugin.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -1,4 +1,4 @@
-#include "bake/noise/noise.h"
+#include "dusk/noise/noise.h"
 
 #include <immintrin.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "bake/noise/random.h"
+#include "dusk/noise/random.h"
 
 namespace dusk::noise {
 

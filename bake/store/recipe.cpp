@@ -1,8 +1,8 @@
-#include "bake/store/recipe.h"
+#include "dusk/store/recipe.h"
 
-#include "bake/core/hash.h"
+#include "dusk/hash.h"
 
-namespace dusk::bake {
+namespace dusk::store {
 
 nlohmann::json Recipe::toJson() const {
   // nlohmann::json objects are std::map-ordered, so dump() is already key-sorted.
@@ -13,4 +13,4 @@ std::string Recipe::canonical() const { return toJson().dump(-1, ' ', false, nlo
 
 std::string Recipe::key() const { return hashBytes(canonical()).hex(); }
 
-}  // namespace dusk::bake
+}  // namespace dusk::store

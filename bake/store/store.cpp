@@ -1,4 +1,4 @@
-#include "bake/store/store.h"
+#include "dusk/store/store.h"
 
 #include <fcntl.h>
 #include <spdlog/spdlog.h>
@@ -12,12 +12,12 @@
 #include <map>
 #include <memory>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "bake/core/hash.h"
-#include "bake/core/version.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "dusk/hash.h"
+#include "dusk/version.h"
 
-namespace dusk::bake {
+namespace dusk::store {
 
 namespace fs = std::filesystem;
 
@@ -173,7 +173,7 @@ std::optional<StoreEntry> AssetStore::lookup(const Recipe& recipe) const {
   return entry;
 }
 
-StoreEntry AssetStore::fetch(const Generator& generator, const Recipe& recipe, const GenerateContext& context,
+StoreEntry AssetStore::fetch(const Recipe& recipe, const std::vector<std::string>& outputs, const std::function<void(ArtifactSink&)>& produce,
                              bool force) const {
   auto start = std::chrono::steady_clock::now();
   const std::string key = recipe.key();
@@ -184,13 +184,13 @@ StoreEntry AssetStore::fetch(const Generator& generator, const Recipe& recipe, c
       return *hit;
     }
   }
-  StoreSink sink(*this, recipe, generator.outputs(recipe.params));
+  StoreSink sink(*this, recipe, outputs);
   try {
-    generator.generate(recipe.params, context, sink);
+    produce(sink);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
-    throw runtimeError(fmt::format("generator {} failed: {}", generator.name, e.what()));
+    throw runtimeError(fmt::format("generator {} failed: {}", recipe.generator, e.what()));
   }
   StoreEntry entry;
   entry.recipe = recipe;
@@ -214,4 +214,4 @@ StoreEntry AssetStore::fetch(const Generator& generator, const Recipe& recipe, c
   return entry;
 }
 
-}  // namespace dusk::bake
+}  // namespace dusk::store

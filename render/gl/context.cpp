@@ -1,4 +1,4 @@
-#include "render/gl/context.h"
+#include "dusk/gl/context.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -8,9 +8,9 @@
 
 #include <vector>
 
-#include "bake/core/error.h"
+#include "dusk/error.h"
 
-namespace dusk::render {
+namespace dusk::gl {
 
 GlBackend parseGlBackend(const std::string& name) {
   if (name == "osmesa") return GlBackend::kOsmesa;
@@ -187,4 +187,4 @@ void GlContext::check(const char* what) const {
   if (e != GL_NO_ERROR) throw runtimeError(fmt::format("OpenGL error 0x{:04x} in {}", e, what));
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::gl

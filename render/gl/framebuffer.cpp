@@ -1,13 +1,14 @@
-#include "render/gl/framebuffer.h"
+#include "dusk/gl/framebuffer.h"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
 #include <string_view>
 
-#include "bake/core/error.h"
+#include "dusk/check.h"
+#include "dusk/error.h"
 
-namespace dusk::render {
+namespace dusk::gl {
 
 namespace {
 
@@ -25,7 +26,7 @@ const char* formatName(GLenum format) {
 Framebuffer::Framebuffer(const GlContext& context, int width, int height, GLenum color_format, bool depth)
     : gl_(context.gl()), width_(width), height_(height) {
   if (std::string_view(formatName(color_format)) == "unsupported") {
-    throw std::invalid_argument(fmt::format("Framebuffer: colour format 0x{:04x}", color_format));
+    DUSK_CHECK(false, "Framebuffer: colour format 0x{:04x}", color_format);
   }
   gl_.CreateTextures(GL_TEXTURE_2D, 1, &color_);
   gl_.TextureStorage2D(color_, 1, color_format, width, height);
@@ -89,11 +90,11 @@ std::vector<uint8_t> Framebuffer::readBytes() const {
 }
 
 std::vector<float> Framebuffer::readDepth() const {
-  if (!depth_) throw std::logic_error("Framebuffer::readDepth: no depth attachment");
+  DUSK_CHECK(depth_, "Framebuffer::readDepth: no depth attachment");
   std::vector<float> v(static_cast<size_t>(width_) * height_);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.GetTextureImage(depth_, 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());
   return flipRows(std::move(v), width_, height_, 1);
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::gl

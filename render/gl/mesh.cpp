@@ -1,11 +1,11 @@
-#include "render/gl/mesh.h"
+#include "dusk/gl/mesh.h"
 
-#include <stdexcept>
+#include "dusk/check.h"
 
-namespace dusk::render {
+namespace dusk::gl {
 
 void GpuMesh::upload(const GlApi& gl, const float* data, size_t floats, int components, const std::vector<uint32_t>& indices) {
-  if (gl_) throw std::logic_error("GpuMesh::upload: already uploaded");
+  DUSK_CHECK(!gl_, "GpuMesh::upload: already uploaded");
   gl_ = &gl;
   gl.CreateVertexArrays(1, &vao_);
   gl.CreateBuffers(1, &vertices_);
@@ -21,7 +21,7 @@ void GpuMesh::upload(const GlApi& gl, const float* data, size_t floats, int comp
 }
 
 void GpuMesh::uploadInstances(const std::vector<float>& data, int vec4s_per_instance) {
-  if (!gl_ || instance_buffer_) throw std::logic_error("GpuMesh::uploadInstances: upload the mesh first, once");
+  DUSK_CHECK(gl_ && !instance_buffer_, "GpuMesh::uploadInstances: upload the mesh first, once");
   const GlApi& gl = *gl_;
   gl.CreateBuffers(1, &instance_buffer_);
   gl.NamedBufferData(instance_buffer_, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
@@ -54,4 +54,4 @@ GpuMesh::~GpuMesh() {
   gl_->DeleteBuffers(instance_buffer_ ? 3 : 2, b);
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::gl

@@ -1,13 +1,13 @@
-#include "render/gl/texture.h"
+#include "dusk/gl/texture.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <optional>
 
-#include "bake/core/error.h"
+#include "dusk/error.h"
 
-namespace dusk::render {
+namespace dusk::gl {
 
 std::vector<float> rgbaOf(const Image& img, const std::vector<std::string>& names) {
   std::vector<float> out(img.pixelCount() * 4);
@@ -63,4 +63,4 @@ GLuint textureArray(const GlApi& gl, const std::vector<const Image*>& layers, co
   return t;
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::gl

@@ -1,15 +1,16 @@
 // The post-process stack; see stack.h. Report chapter 6 (PostProcessNode: uniforms bound by
 // name, ping-pong, the final image kept for the next frame).
-#include "render/post/stack.h"
+#include "dusk/post/stack.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "bake/core/error.h"
+#include "dusk/check.h"
+#include "dusk/error.h"
 
-namespace dusk::render {
+namespace dusk::post {
 
 const std::vector<PostEffectSpec>& postEffects() {
   static const std::vector<PostEffectSpec> effects = {
@@ -62,21 +63,21 @@ bool PostEffectSettings::frameDependent() const {
 }
 
 struct PostStack::Pass {
-  std::unique_ptr<Program> program;
+  std::unique_ptr<gl::Program> program;
   GLint image0, image1, final0, depth, time, resolution, near_far;
 };
 
-PostStack::PostStack(const GlContext& context, const std::vector<PostEffectSettings>& effects, int width, int height,
+PostStack::PostStack(const gl::GlContext& context, const std::vector<PostEffectSettings>& effects, int width, int height,
                      const std::optional<std::filesystem::path>& shader_dir)
     : context_(context), gl_(context.gl()), effects_(effects) {
   for (const PostEffectSettings& e : effects) {
     const PostEffectSpec* spec = findPostEffect(e.name);
-    if (!spec) throw std::invalid_argument("PostStack: no effect " + e.name);
+    DUSK_CHECK(spec != nullptr, "PostStack: no effect {}", e.name);
     std::vector<std::unique_ptr<Pass>> passes;
     for (const std::string& name : spec->passes) {
       auto p = std::make_unique<Pass>();
-      p->program = std::make_unique<Program>(context, "fullscreen.vert", "post/" + name + ".frag", shader_dir);
-      const Program& pr = *p->program;
+      p->program = std::make_unique<gl::Program>(context, "fullscreen.vert", "post/" + name + ".frag", shader_dir);
+      const gl::Program& pr = *p->program;
       p->image0 = pr.uniform("image0");
       p->image1 = pr.uniform("image1");
       p->final0 = pr.uniform("finalImage0");
@@ -102,10 +103,10 @@ PostStack::PostStack(const GlContext& context, const std::vector<PostEffectSetti
     }
     passes_.push_back(std::move(passes));
   }
-  for (auto& t : targets_) t = std::make_unique<Framebuffer>(context, width, height, GL_RGBA32F, false);
-  final_ = std::make_unique<Framebuffer>(context, width, height, GL_RGBA32F, false);
-  luminance_ = std::make_unique<Framebuffer>(context, 64, 64, GL_RGBA32F, false);
-  luminance_program_ = std::make_unique<Program>(context, "fullscreen.vert", "post/luminance.frag", shader_dir);
+  for (auto& t : targets_) t = std::make_unique<gl::Framebuffer>(context, width, height, GL_RGBA32F, false);
+  final_ = std::make_unique<gl::Framebuffer>(context, width, height, GL_RGBA32F, false);
+  luminance_ = std::make_unique<gl::Framebuffer>(context, 64, 64, GL_RGBA32F, false);
+  luminance_program_ = std::make_unique<gl::Program>(context, "fullscreen.vert", "post/luminance.frag", shader_dir);
   gl_.ProgramUniform1i(luminance_program_->id(), luminance_program_->uniform("image0"), 0);
   gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("resolution"), 64.0f, 64.0f);
   gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("block"), 1.0f / 64.0f, 1.0f / 64.0f);
@@ -115,17 +116,17 @@ PostStack::PostStack(const GlContext& context, const std::vector<PostEffectSetti
 
 PostStack::~PostStack() { gl_.DeleteVertexArrays(1, &vao_); }
 
-const Framebuffer& PostStack::apply(const Framebuffer& frame, GLuint depth_texture, double seconds, double frame_seconds, double near,
-                                    double far, PassClock& clock) {
+const gl::Framebuffer& PostStack::apply(const gl::Framebuffer& frame, GLuint depth_texture, double seconds, double frame_seconds, double near,
+                                    double far, gl::PassClock& clock) {
   gl_.Disable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);
   gl_.Disable(GL_BLEND);
   gl_.BindVertexArray(vao_);
-  const Framebuffer* input = &frame;
+  const gl::Framebuffer* input = &frame;
   for (size_t e = 0; e < effects_.size(); ++e) {
     const PostEffectSettings& effect = effects_[e];
     clock.begin("post." + effect.name);
-    const Framebuffer* effect_input = input;
+    const gl::Framebuffer* effect_input = input;
     if (effect.name == "exposure") {
       // Manual: 2^-ev100. Auto: the frame's log-average luminance (a 64x64 grid of 4x4-point
       // means, read back) brought to the key, adapted over scene time from the previous frame's.
@@ -151,14 +152,14 @@ const Framebuffer& PostStack::apply(const Framebuffer& frame, GLuint depth_textu
     }
     for (auto& pass : passes_[e]) {
       // Ping-pong, never writing what this pass or the effect reads.
-      Framebuffer* pick = nullptr;
+      gl::Framebuffer* pick = nullptr;
       for (auto& t : targets_) {
         if (t.get() != input && t.get() != effect_input) {
           pick = t.get();
           break;
         }
       }
-      Framebuffer& target = *pick;
+      gl::Framebuffer& target = *pick;
       target.bind();
       const GLuint pid = pass->program->id();
       gl_.UseProgram(pid);
@@ -183,4 +184,4 @@ const Framebuffer& PostStack::apply(const Framebuffer& frame, GLuint depth_textu
   return *input;
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::post

@@ -1,17 +1,17 @@
 // Grass placement and drawing; see grass.h. Report chapter 3; R. Fernando (ed.), GPU Gems (2004),
 // chapter 7, "Rendering Countless Blades of Waving Grass" (star objects, local chaos).
-#include "render/scene/grass.h"
+#include "dusk/scene/grass.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "bake/core/error.h"
-#include "bake/noise/random.h"
-#include "render/gl/texture.h"
+#include "dusk/error.h"
+#include "dusk/noise/random.h"
+#include "dusk/gl/texture.h"
 
-namespace dusk::render {
+namespace dusk::scene {
 
 glm::dvec2 grassBoxCenter(const glm::dvec3& eye, const glm::dvec3& forward, double box) {
   const glm::dvec2 f(forward.x, forward.z);
@@ -45,7 +45,7 @@ namespace {
 
 // One star object: `quads` quads of unit width and height turned by 180° / quads around y, each
 // vertex (x, v, z, u): v = 0 at the root, 1 at the tip; u across the quad.
-void uploadStar(GpuMesh& mesh, const GlApi& gl, int quads) {
+void uploadStar(gl::GpuMesh& mesh, const gl::GlApi& gl, int quads) {
   std::vector<float> v;
   std::vector<uint32_t> idx;
   for (int q = 0; q < quads; ++q) {
@@ -63,7 +63,7 @@ void uploadStar(GpuMesh& mesh, const GlApi& gl, int quads) {
 
 }  // namespace
 
-GrassPass::GrassPass(const GlContext& context, const GrassSettings& s, uint64_t seed, const Image& texture, const TerrainMaps& maps,
+GrassPass::GrassPass(const gl::GlContext& context, const GrassSettings& s, uint64_t seed, const Image& texture, const TerrainMaps& maps,
                      double default_min_height, double default_max_height, const std::optional<std::filesystem::path>& shader_dir)
     : gl_(context.gl()), settings_(s), maps_(maps), program_(context, "grass.vert", "grass.frag", shader_dir) {
   int variants = 1;
@@ -79,7 +79,7 @@ GrassPass::GrassPass(const GlContext& context, const GrassSettings& s, uint64_t 
   }
   uploadStar(star_, gl_, s.quads);
   star_.uploadInstances(instances, 2);
-  blades_ = texture2D(gl_, texture, {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, true);
+  blades_ = gl::texture2D(gl_, texture, {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, true);
   const GLuint p = program_.id();
   setTerrainUniforms(gl_, program_, maps, 6);
   gl_.ProgramUniform1i(p, program_.uniform("normal_map"), 0);
@@ -121,4 +121,4 @@ void GrassPass::draw(const PassView& view) {
   star_.drawInstanced(count_);
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::scene

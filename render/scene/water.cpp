@@ -1,11 +1,11 @@
-#include "render/scene/water.h"
+#include "dusk/scene/water.h"
 
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "render/gl/texture.h"
+#include "dusk/gl/texture.h"
 
-namespace dusk::render {
+namespace dusk::scene {
 
 glm::dmat4 mirroredView(const glm::dmat4& view, double level) {
   // World mirror about y = level: y -> 2 level - y.
@@ -15,13 +15,13 @@ glm::dmat4 mirroredView(const glm::dmat4& view, double level) {
   return view * mirror;
 }
 
-WaterPass::WaterPass(const GlContext& context, const WaterSettings& s, const std::vector<const Image*>& normal_frames, const TerrainMaps& maps,
+WaterPass::WaterPass(const gl::GlContext& context, const WaterSettings& s, const std::vector<const Image*>& normal_frames, const TerrainMaps& maps,
                      int width, int height, const std::optional<std::filesystem::path>& shader_dir)
     : gl_(context.gl()), settings_(s), maps_(maps), program_(context, "fullscreen.vert", "water.frag", shader_dir) {
   const int rw = std::max(16, static_cast<int>(std::lround(width * s.reflection)));
   const int rh = std::max(16, static_cast<int>(std::lround(height * s.reflection)));
-  reflection_ = std::make_unique<Framebuffer>(context, rw, rh, GL_RGBA16F, true);
-  normals_ = textureArray(gl_, normal_frames, {"R", "G", "B"}, GL_RGBA16F);
+  reflection_ = std::make_unique<gl::Framebuffer>(context, rw, rh, GL_RGBA16F, true);
+  normals_ = gl::textureArray(gl_, normal_frames, {"R", "G", "B"}, GL_RGBA16F);
   frames_ = static_cast<int>(normal_frames.size());
   gl_.CreateVertexArrays(1, &vao_);
   const GLuint p = program_.id();
@@ -77,4 +77,4 @@ void WaterPass::draw(const PassView& view) {
   gl_.Disable(GL_BLEND);
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::scene

@@ -1,12 +1,12 @@
 // Frame samples for exact motion blur and depth of field; see samples.h. P. Shirley, K. Chiu, "A
 // Low Distortion Map Between Disk and Square" (1997); P. Haeberli, K. Akeley, "The Accumulation
 // Buffer: Hardware Support for High-Quality Rendering" (SIGGRAPH 1990).
-#include "render/sequence/samples.h"
+#include "dusk/sequence/samples.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace dusk::render {
+namespace dusk::sequence {
 
 namespace {
 
@@ -97,4 +97,4 @@ void lensView(const glm::dmat4& view, const glm::dmat4& projection, const glm::d
   out_projection = shiftedProjection(projection, projection[0][0] * offset.x / focus, projection[1][1] * offset.y / focus);
 }
 
-}  // namespace dusk::render
+}  // namespace dusk::sequence

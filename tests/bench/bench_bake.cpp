@@ -1,9 +1,9 @@
 // Benchmarks of the bake kernels: noise per sample and the cloud volumes (scripts/bench.sh bake).
 #include <benchmark/benchmark.h>
 
-#include "bake/gen/cloud_volume.h"
-#include "bake/noise/noise.h"
-#include "bake/noise/random.h"
+#include "dusk/gen/cloud_volume.h"
+#include "dusk/noise/noise.h"
+#include "dusk/noise/random.h"
 
 namespace dusk {
 namespace {
@@ -59,16 +59,16 @@ void BM_PerlinFbm4_2D(benchmark::State& state) {
 BENCHMARK(BM_PerlinFbm4_2D);
 
 void BM_NubisShape128(benchmark::State& state) {
-  bake::NubisParams p;
+  gen::NubisParams p;
   p.jobs = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(bake::nubisShape(p));
+  for (auto _ : state) benchmark::DoNotOptimize(gen::nubisShape(p));
 }
 BENCHMARK(BM_NubisShape128)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ReportClouds64(benchmark::State& state) {
-  bake::ReportCloudParams p;
+  gen::ReportCloudParams p;
   p.jobs = 2;
-  for (auto _ : state) benchmark::DoNotOptimize(bake::reportClouds(p));
+  for (auto _ : state) benchmark::DoNotOptimize(gen::reportClouds(p));
 }
 BENCHMARK(BM_ReportClouds64)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -2,11 +2,13 @@
 // times the whole command on 1920x1080 RGBA half EXRs).
 #include <benchmark/benchmark.h>
 
-#include "bake/core/compare.h"
-#include "bake/core/flip.h"
-#include "bake/noise/random.h"
+#include "dusk/diff/compare.h"
+#include "dusk/diff/flip.h"
+#include "dusk/noise/random.h"
 
-namespace dusk {
+namespace dusk::diff {
+
+using namespace dusk::noise;
 namespace {
 
 Image noiseImage(int w, int h, uint64_t seed) {
@@ -40,6 +42,6 @@ void BM_FlipLdr(benchmark::State& state) {
 BENCHMARK(BM_FlipLdr)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace dusk
+}  // namespace dusk::diff
 
 BENCHMARK_MAIN();

@@ -3,19 +3,22 @@
 
 #include <filesystem>
 
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
 
 namespace dusk::bake {
+
+using namespace dusk::store;
 namespace {
 
 void BM_ReadDefaultScene(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(readBakeScene(defaultScene()));
+  for (auto _ : state) benchmark::DoNotOptimize(readBakeScene(defaultScene(), {"render"}));
 }
 BENCHMARK(BM_ReadDefaultScene);
 
 void BM_RecipeKey(benchmark::State& state) {
-  Recipe recipe = readBakeScene(defaultScene()).assets[0].recipe;
+  Recipe recipe = readBakeScene(defaultScene(), {"render"}).assets[0].recipe;
   for (auto _ : state) benchmark::DoNotOptimize(recipe.key());
 }
 BENCHMARK(BM_RecipeKey);
@@ -25,9 +28,9 @@ void BM_CachedLookup(benchmark::State& state) {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "dusk-bench-store";
   std::filesystem::remove_all(dir);
   AssetStore store(dir);
-  const AssetRequest req = readBakeScene(defaultScene()).assets[0];
-  StoreEntry entry = store.fetch(*req.generator, req.recipe, {}, false);
-  for (auto _ : state) benchmark::DoNotOptimize(store.fetch(*req.generator, req.recipe, {}, false));
+  const AssetRequest req = readBakeScene(defaultScene(), {"render"}).assets[0];
+  StoreEntry entry = fetchAsset(store, *req.generator, req.recipe, {}, false);
+  for (auto _ : state) benchmark::DoNotOptimize(fetchAsset(store, *req.generator, req.recipe, {}, false));
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * entry.totalBytes()));
   std::filesystem::remove_all(dir);
 }
@@ -37,8 +40,8 @@ BENCHMARK(BM_CachedLookup)->Unit(benchmark::kMicrosecond);
 void BM_BakeIcosphereL5(benchmark::State& state) {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "dusk-bench-bake";
   AssetStore store(dir);
-  const AssetRequest req = readBakeScene(defaultScene()).assets[0];
-  for (auto _ : state) benchmark::DoNotOptimize(store.fetch(*req.generator, req.recipe, {}, true));
+  const AssetRequest req = readBakeScene(defaultScene(), {"render"}).assets[0];
+  for (auto _ : state) benchmark::DoNotOptimize(fetchAsset(store, *req.generator, req.recipe, {}, true));
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_BakeIcosphereL5)->Unit(benchmark::kMillisecond);

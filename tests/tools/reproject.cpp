@@ -18,8 +18,8 @@
 #include <string>
 #include <glm/glm.hpp>
 
-#include "bake/core/error.h"
-#include "bake/io/exr_io.h"
+#include "dusk/error.h"
+#include "dusk/io/exr_io.h"
 
 namespace {
 

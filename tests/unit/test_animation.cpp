@@ -5,11 +5,13 @@
 #include <cmath>
 #include <limits>
 
-#include "bake/core/error.h"
-#include "render/scene/animation.h"
-#include "render/sun.h"
+#include "dusk/error.h"
+#include "dusk/sequence/animation.h"
+#include "dusk/light/sun.h"
 
-namespace dusk::render {
+namespace dusk::sequence {
+
+using namespace dusk::light;
 namespace {
 
 TEST(Timeline, DayModeSpansStartToEnd) {
@@ -67,7 +69,7 @@ TEST(Sun, SpaModeIsTheSolarPosition) {
   EXPECT_GT(sun.direction.z, 0.0);
   EXPECT_LT(sun.direction.x, 0.0);
   EXPECT_NEAR(glm::length(sun.direction), 1.0, 1e-12);
-  EXPECT_THROW(sunAt(s, TimeOfDay{}), std::logic_error);
+  EXPECT_THROW(sunAt(s, TimeOfDay{}), Error);
   // Low sun: warmer (less blue) than a high one; night: no direct light.
   const Sun low = sunFromAngles(3.0, 90.0, s.light), high = sunFromAngles(60.0, 90.0, s.light), night = sunFromAngles(-10.0, 0.0, s.light);
   EXPECT_LT(low.color.b / low.color.r, high.color.b / high.color.r);
@@ -141,4 +143,4 @@ TEST(Wind, BrownianDirectionIsDeterministicAndContinuous) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::sequence

@@ -6,9 +6,9 @@
 
 #include <fstream>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/error.h"
-#include "tests/unit/test_support.h"
+#include "dusk/atomic_file.h"
+#include "dusk/error.h"
+#include "test_support.h"
 
 namespace dusk {
 namespace {

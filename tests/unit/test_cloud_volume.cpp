@@ -5,13 +5,17 @@
 
 #include <cmath>
 
-#include "bake/gen/cloud_volume.h"
-#include "bake/io/exr_io.h"
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
-#include "tests/unit/test_support.h"
+#include "dusk/gen/cloud_volume.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
+#include "test_support.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
+
+using namespace dusk::bake;
+using namespace dusk::store;
 namespace {
 
 using ::testing::HasSubstr;
@@ -169,7 +173,7 @@ TEST(CloudVolume, BakesMultiPartExrsWithVolumeAttributes) {
       "scene.yaml");
   BakeScene scene = readBakeScene(doc);
   const AssetRequest& req = scene.assets[0];
-  StoreEntry e = AssetStore(dir.path()).fetch(*req.generator, req.recipe, {}, false);
+  StoreEntry e = fetchAsset(AssetStore(dir.path()), *req.generator, req.recipe, {}, false);
   ASSERT_EQ(e.files.size(), 5u);
   std::vector<io::ExrPart> parts = io::readExrParts(e.files[0].path);
   ASSERT_EQ(parts.size(), 16u);
@@ -202,4 +206,4 @@ TEST(CloudVolume, BadParametersAreConfigErrors) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "bake/core/config.h"
-#include "tests/unit/test_support.h"
+#include "dusk/config.h"
+#include "test_support.h"
 
 namespace dusk {
 namespace {

@@ -1,10 +1,10 @@
 // EXR writing, reading and inspection.
 #include <gtest/gtest.h>
 
-#include "bake/core/hash.h"
-#include "bake/core/error.h"
-#include "bake/io/exr_io.h"
-#include "tests/unit/test_support.h"
+#include "dusk/hash.h"
+#include "dusk/error.h"
+#include "dusk/io/exr_io.h"
+#include "test_support.h"
 
 namespace dusk::io {
 namespace {

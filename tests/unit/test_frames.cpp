@@ -2,8 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "bake/core/error.h"
-#include "bake/core/frames.h"
+#include "dusk/error.h"
+#include "dusk/frames.h"
 
 namespace dusk {
 namespace {

@@ -5,13 +5,13 @@
 
 #include <fstream>
 
-#include "bake/core/error.h"
-#include "render/gl/context.h"
-#include "render/gl/framebuffer.h"
-#include "render/gl/shader.h"
-#include "tests/unit/test_support.h"
+#include "dusk/error.h"
+#include "dusk/gl/context.h"
+#include "dusk/gl/framebuffer.h"
+#include "dusk/gl/shader.h"
+#include "test_support.h"
 
-namespace dusk::render {
+namespace dusk::gl {
 namespace {
 
 using ::testing::HasSubstr;
@@ -89,4 +89,4 @@ TEST(Shaders, CompileErrorsNameTheFileAndLine) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::gl

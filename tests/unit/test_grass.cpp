@@ -1,4 +1,4 @@
-// Grass placement (render/scene/grass.h): the report's wrap puts every object in the box around
+// Grass placement (dusk/scene/grass.h): the report's wrap puts every object in the box around
 // the camera, is periodic in the box size, and is stable: a place has the same grass whichever
 // way the box got there.
 #include <gtest/gtest.h>
@@ -7,10 +7,12 @@
 #include <map>
 #include <set>
 
-#include "render/scene/grass.h"
-#include "render/scene/water.h"
+#include "dusk/scene/grass.h"
+#include "dusk/scene/water.h"
 
-namespace dusk::render {
+namespace dusk::scene {
+
+using namespace dusk::gl;
 namespace {
 
 TEST(GrassWrap, LandsInTheBoxAroundTheCentre) {
@@ -109,4 +111,4 @@ TEST(Water, MirroredViewReflectsAboutThePlane) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::scene

@@ -4,12 +4,14 @@
 #include <glm/geometric.hpp>
 #include <set>
 
-#include "bake/core/atomic_file.h"
-#include "bake/gen/icosphere.h"
-#include "bake/io/draco_io.h"
-#include "bake/io/gltf.h"
+#include "dusk/atomic_file.h"
+#include "dusk/gen/icosphere.h"
+#include "dusk/io/draco_io.h"
+#include "dusk/io/gltf.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
+
+using namespace dusk::io;
 namespace {
 
 size_t edgeCount(const Mesh& m) {
@@ -124,4 +126,4 @@ TEST(Icosphere, GeneratorSchemaRejectsBadLevels) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::gen

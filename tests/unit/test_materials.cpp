@@ -4,14 +4,19 @@
 
 #include <cmath>
 
-#include "bake/gen/materials.h"
-#include "bake/gen/sky_gradient.h"
-#include "bake/io/exr_io.h"
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
-#include "tests/unit/test_support.h"
+#include "dusk/gen/materials.h"
+#include "dusk/gen/sky_gradient.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
+#include "test_support.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
+
+using namespace dusk::bake;
+using namespace dusk::store;
+using namespace dusk::io;
 namespace {
 
 using ::testing::HasSubstr;
@@ -91,7 +96,7 @@ TEST(TerrainMaterials, LayersTileWithUnitNormalsAndBoundedAlbedo) {
 TEST(TerrainMaterials, BakesOnePartPerLayerWithSpecular) {
   test::TempDir dir;
   BakeScene s = readBakeScene(loadConfigString("bake:\n  m: {generator: terrain_materials, size: 64, rock_shininess: 20}\n", "scene.yaml"));
-  StoreEntry e = AssetStore(dir.path()).fetch(*s.assets[0].generator, s.assets[0].recipe, {}, false);
+  StoreEntry e = fetchAsset(AssetStore(dir.path()), *s.assets[0].generator, s.assets[0].recipe, {}, false);
   std::vector<io::ExrPart> parts = io::readExrParts(e.files[0].path);
   ASSERT_EQ(parts.size(), 4u);
   EXPECT_EQ(parts[2].name, "rock");
@@ -154,4 +159,4 @@ TEST(WaterNormals, TilesInSpaceAndTimeWithUnitNormals) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <functional>
 
-#include "bake/noise/noise.h"
-#include "bake/noise/random.h"
+#include "dusk/noise/noise.h"
+#include "dusk/noise/random.h"
 
 namespace dusk::noise {
 namespace {

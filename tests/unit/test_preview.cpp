@@ -4,13 +4,15 @@
 
 #include <cmath>
 
-#include "bake/core/error.h"
-#include "render/gl/context.h"
-#include "render/gl/framebuffer.h"
-#include "render/gl/shader.h"
-#include "render/output/preview.h"
+#include "dusk/error.h"
+#include "dusk/gl/context.h"
+#include "dusk/gl/framebuffer.h"
+#include "dusk/gl/shader.h"
+#include "dusk/output/preview.h"
 
-namespace dusk::render {
+namespace dusk::output {
+
+using namespace dusk::gl;
 namespace {
 
 Image grey(float v, bool alpha) {
@@ -113,4 +115,4 @@ TEST(Preview, GpuShaderMatchesTheCpuProcessor) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::output

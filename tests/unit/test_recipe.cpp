@@ -1,10 +1,13 @@
 // Canonical recipes and keys: stable across runs and across key order in the YAML.
 #include <gtest/gtest.h>
 
-#include "bake/core/hash.h"
-#include "bake/store/scene.h"
+#include "dusk/hash.h"
+#include "dusk/bake/scene.h"
 
-namespace dusk::bake {
+namespace dusk::store {
+
+using namespace dusk::bake;
+using namespace dusk::gen;
 namespace {
 
 BakeScene sceneOf(std::string_view text) { return readBakeScene(loadConfigString(text, "scene.yaml")); }
@@ -61,4 +64,4 @@ TEST(Recipe, KeyIsStableAcrossRunsAndMachines) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::store

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/sequence/samples.h"
+#include "dusk/sequence/samples.h"
 
-namespace dusk::render {
+namespace dusk::sequence {
 namespace {
 
 TEST(FrameSamples, OneSampleIsThePinholeAtTheFrame) {
@@ -104,4 +104,4 @@ TEST(ThinLens, TheFocusPlaneStaysAndOthersMove) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::sequence

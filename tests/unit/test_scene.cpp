@@ -2,16 +2,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "bake/store/scene.h"
+#include "dusk/bake/scene.h"
 
 namespace dusk::bake {
+
+using namespace dusk::gen;
+using namespace dusk::store;
 namespace {
 
 using ::testing::HasSubstr;
 
 std::string errorOf(std::string_view text) {
   try {
-    readBakeScene(loadConfigString(text, "scene.yaml"));
+    readBakeScene(loadConfigString(text, "scene.yaml"), {"render"});  // as the CLI reads it
   } catch (const Error& e) {
     EXPECT_EQ(e.exitCode(), ExitCode::kUsage);
     return e.what();
@@ -21,7 +24,7 @@ std::string errorOf(std::string_view text) {
 }
 
 TEST(Scene, DefaultSceneIsEmbeddedAndValid) {
-  BakeScene scene = readBakeScene(defaultScene());
+  BakeScene scene = readBakeScene(defaultScene(), {"render"});
   ASSERT_FALSE(scene.assets.empty());
   EXPECT_EQ(scene.assets[0].name, "sky_dome");
   EXPECT_EQ(scene.assets[0].recipe.generator, "icosphere");

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bake/astro/spa.h"
+#include "dusk/astro/spa.h"
 
 namespace dusk::astro {
 namespace {

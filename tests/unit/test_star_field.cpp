@@ -5,9 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "bake/gen/star_field.h"
+#include "dusk/gen/star_field.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
+
 namespace {
 
 TEST(StarField, DomeStarsLieInTheCircleWithTheirShades) {
@@ -90,4 +91,4 @@ TEST(StarField, MagnitudesFollowTheCountLaw) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::gen

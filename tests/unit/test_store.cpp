@@ -4,13 +4,17 @@
 
 #include <fstream>
 
-#include "bake/core/atomic_file.h"
-#include "bake/core/hash.h"
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
-#include "tests/unit/test_support.h"
+#include "dusk/atomic_file.h"
+#include "dusk/hash.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
+#include "test_support.h"
 
-namespace dusk::bake {
+namespace dusk::store {
+
+using namespace dusk::bake;
+using namespace dusk::gen;
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,7 +51,7 @@ TEST(Store, MissThenHit) {
   CountingGenerator counting;
   Generator g = counting.generator();
   EXPECT_FALSE(store.lookup(recipeFor(1)));
-  StoreEntry baked = store.fetch(g, recipeFor(1), {}, false);
+  StoreEntry baked = fetchAsset(store, g, recipeFor(1), {}, false);
   EXPECT_FALSE(baked.cached);
   EXPECT_EQ(counting.runs, 1);
   ASSERT_EQ(baked.files.size(), 2u);
@@ -56,13 +60,13 @@ TEST(Store, MissThenHit) {
   EXPECT_EQ(baked.files[1].bytes, 1000u);
   EXPECT_EQ(baked.files[1].hash, hashFile(baked.files[1].path).hex());
 
-  StoreEntry hit = store.fetch(g, recipeFor(1), {}, false);
+  StoreEntry hit = fetchAsset(store, g, recipeFor(1), {}, false);
   EXPECT_TRUE(hit.cached);
   EXPECT_EQ(counting.runs, 1);
   EXPECT_EQ(hit.files[1].hash, baked.files[1].hash);
   EXPECT_EQ(hit.baked_at, baked.baked_at);
 
-  store.fetch(g, recipeFor(2), {}, false);  // another recipe is another asset
+  fetchAsset(store, g, recipeFor(2), {}, false);  // another recipe is another asset
   EXPECT_EQ(counting.runs, 2);
 }
 
@@ -70,7 +74,7 @@ TEST(Store, ManifestRecordsRecipeKeyVersionHashAndTime) {
   test::TempDir dir;
   AssetStore store(dir.path());
   CountingGenerator counting;
-  StoreEntry e = store.fetch(counting.generator(), recipeFor(5), {}, false);
+  StoreEntry e = fetchAsset(store, counting.generator(), recipeFor(5), {}, false);
   nlohmann::json m = nlohmann::json::parse(readFile(store.manifestPath(recipeFor(5))));
   EXPECT_EQ(m["key"], e.key);
   EXPECT_EQ(m["recipe"], recipeFor(5).toJson());
@@ -89,17 +93,17 @@ void expectRebakeAfter(Damage damage, const std::string& warning) {
   AssetStore store(dir.path());
   CountingGenerator counting;
   Generator g = counting.generator();
-  StoreEntry first = store.fetch(g, recipeFor(7), {}, false);
+  StoreEntry first = fetchAsset(store, g, recipeFor(7), {}, false);
   fs::path damaged = damage(store, first);
   test::CapturedLog log;
-  StoreEntry again = store.fetch(g, recipeFor(7), {}, false);
+  StoreEntry again = fetchAsset(store, g, recipeFor(7), {}, false);
   EXPECT_FALSE(again.cached);
   EXPECT_EQ(counting.runs, 2);
   EXPECT_THAT(log.text(), HasSubstr(warning));
   EXPECT_THAT(log.text(), HasSubstr(damaged.string()));
   EXPECT_EQ(hashFile(again.files[1].path).hex(), first.files[1].hash);  // restored, same bytes
   test::CapturedLog quiet;
-  EXPECT_TRUE(store.fetch(g, recipeFor(7), {}, false).cached);
+  EXPECT_TRUE(fetchAsset(store, g, recipeFor(7), {}, false).cached);
   EXPECT_EQ(quiet.text(), "");
 }
 
@@ -146,8 +150,8 @@ TEST(Store, ForceRebakesAValidAsset) {
   AssetStore store(dir.path());
   CountingGenerator counting;
   Generator g = counting.generator();
-  StoreEntry first = store.fetch(g, recipeFor(3), {}, false);
-  StoreEntry forced = store.fetch(g, recipeFor(3), {}, true);
+  StoreEntry first = fetchAsset(store, g, recipeFor(3), {}, false);
+  StoreEntry forced = fetchAsset(store, g, recipeFor(3), {}, true);
   EXPECT_FALSE(forced.cached);
   EXPECT_EQ(counting.runs, 2);
   EXPECT_EQ(forced.files[1].hash, first.files[1].hash);
@@ -165,7 +169,7 @@ TEST(Store, FailedGeneratorLeavesNothing) {
     throw std::runtime_error("out of noise");
   };
   try {
-    store.fetch(g, recipeFor(1), {}, false);
+    fetchAsset(store, g, recipeFor(1), {}, false);
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.exitCode(), ExitCode::kRuntime);
@@ -177,19 +181,19 @@ TEST(Store, FailedGeneratorLeavesNothing) {
   }
   // A generator that skips a declared output is a failure too.
   g.generate = [](const Params&, const GenerateContext&, ArtifactSink& sink) { writeFile(sink.file("txt"), "x"); };
-  EXPECT_THROW(store.fetch(g, recipeFor(1), {}, false), Error);
+  EXPECT_THROW(fetchAsset(store, g, recipeFor(1), {}, false), Error);
   EXPECT_FALSE(store.lookup(recipeFor(1)));
 }
 
 TEST(Store, IcosphereEndToEndIsDeterministic) {
   test::TempDir a;
   test::TempDir b;
-  BakeScene scene = readBakeScene(defaultScene());
+  BakeScene scene = readBakeScene(defaultScene(), {"render"});
   const AssetRequest& req = scene.assets[0];
-  StoreEntry ea = AssetStore(a.path()).fetch(*req.generator, req.recipe, {}, false);
+  StoreEntry ea = fetchAsset(AssetStore(a.path()), *req.generator, req.recipe, {}, false);
   GenerateContext many;
   many.jobs = 8;
-  StoreEntry eb = AssetStore(b.path()).fetch(*req.generator, req.recipe, many, false);
+  StoreEntry eb = fetchAsset(AssetStore(b.path()), *req.generator, req.recipe, many, false);
   ASSERT_EQ(ea.files.size(), 2u);
   for (size_t i = 0; i < ea.files.size(); ++i) {
     EXPECT_EQ(ea.files[i].hash, eb.files[i].hash);
@@ -214,4 +218,4 @@ TEST(Store, DefaultCacheDirFollowsTheEnvironment) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::store

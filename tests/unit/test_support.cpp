@@ -1,4 +1,4 @@
-#include "tests/unit/test_support.h"
+#include "test_support.h"
 
 #include <unistd.h>
 

@@ -8,15 +8,20 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
-#include "bake/gen/normal_map.h"
-#include "bake/gen/terrain.h"
-#include "bake/io/exr_io.h"
-#include "bake/io/image_io.h"
-#include "bake/store/scene.h"
-#include "bake/store/store.h"
-#include "tests/unit/test_support.h"
+#include "dusk/gen/normal_map.h"
+#include "dusk/gen/terrain.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/io/image_io.h"
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/store/store.h"
+#include "test_support.h"
 
-namespace dusk::bake {
+namespace dusk::gen {
+
+using namespace dusk::bake;
+using namespace dusk::store;
+using namespace dusk::io;
 namespace {
 
 using ::testing::HasSubstr;
@@ -218,7 +223,7 @@ TEST(HeightmapFile, ImportsScalesAndValidates) {
   sixteen.bits = 16;
   io::writeImage(dir / "h.png", png, sixteen);
   BakeScene s = sceneOf("bake:\n  h: {generator: heightmap_file, file: h.png, height_scale: 50, texel_size: 3}\n", dir.path());
-  StoreEntry e = AssetStore(dir / "cache").fetch(*s.assets[0].generator, s.assets[0].recipe,
+  StoreEntry e = fetchAsset(AssetStore(dir / "cache"), *s.assets[0].generator, s.assets[0].recipe,
                                                   GenerateContext{1, {}, s.assets[0].locals}, false);
   Heightmap h = readHeightmap(e.files[0].path);
   EXPECT_EQ(h.width, 8);
@@ -254,4 +259,4 @@ TEST(Island, BadParameters) {
 }
 
 }  // namespace
-}  // namespace dusk::bake
+}  // namespace dusk::gen

@@ -4,9 +4,9 @@
 
 #include <map>
 
-#include "render/terrain_lod.h"
+#include "dusk/scene/terrain_lod.h"
 
-namespace dusk::render {
+namespace dusk::scene {
 namespace {
 
 // Every level-0 quad cell of the map, counted once per patch that covers it.
@@ -77,4 +77,4 @@ TEST(TerrainLod, BigHeightmapsKeepABoundedTriangleCount) {
 }
 
 }  // namespace
-}  // namespace dusk::render
+}  // namespace dusk::scene

@@ -1,0 +1,29 @@
+// The interface of libdusk_oiio.so, the module through which dusk reads and writes every image
+// format other than OpenEXR (PNG, TIFF, JPEG, ...) with OpenImageIO.
+//
+// Linking OpenImageIO pulls in some 260 shared libraries (OpenCV, FFmpeg, GDAL, ...) whose loading
+// costs a quarter of a second at every start, so dusk loads the module with dlopen only when a
+// non-EXR image is actually read or written (dusk/io/image_io.h). Both sides are built together
+// by this project, so the table may use C++ types.
+#pragma once
+
+#include <string>
+
+#include "dusk/image.h"
+
+namespace dusk::io {
+
+inline constexpr int kOiioPluginAbi = 2;
+
+struct OiioPlugin {
+  int abi = kOiioPluginAbi;
+  // Each returns an empty string on success, else the error message (without the file name).
+  std::string (*read)(const std::string& path, Image& out);
+  // bits: 8 or 16 (unsigned integers, values 0..1 clamped and rounded) or 32 (float, e.g. TIFF).
+  // level: zlib level for formats that deflate (PNG, TIFF with zip), -1 for the default.
+  std::string (*write)(const std::string& path, const Image& image, int bits, int level);
+};
+
+}  // namespace dusk::io
+
+extern "C" const dusk::io::OiioPlugin* dusk_oiio_plugin();

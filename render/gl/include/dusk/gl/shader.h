@@ -1,0 +1,51 @@
+// GLSL sources and programs.
+//
+// Shaders live under shaders/ (shared code in shaders/common/) and are compiled into the binary;
+// with a shader directory (`--shader-dir DIR`) they are read from disk instead. `#include "x"`
+// lines are resolved by dusk relative to the shader root, each file once, with `#line` markers
+// so that the driver's messages name file and line: a compile or link error is a runtime Error
+// (exit 1) quoting the driver's log with the numbers turned back into file:line.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dusk/gl/context.h"
+
+namespace dusk::gl {
+
+// Sources made at run time (OpenColorIO's display transform), by the name they are included as;
+// they come before the files under shaders/.
+using GeneratedSources = std::map<std::string, std::string>;
+
+struct ShaderSource {
+  std::string text;                // ready for glShaderSource
+  std::vector<std::string> files;  // index = GLSL source-string number used in #line
+};
+
+// Reads shaders/<name> (embedded, or from shader_dir) with its includes resolved.
+ShaderSource loadShader(const std::string& name, const std::optional<std::filesystem::path>& shader_dir = {},
+                        const GeneratedSources& generated = {});
+// Rewrites "N:L(C)" / "N(L)" source references of a driver log as "file:L".
+std::string mapShaderLog(const std::string& log, const ShaderSource& source);
+
+class Program {
+ public:
+  // Compiles and links a vertex and a fragment shader (names under shaders/).
+  Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
+          const std::optional<std::filesystem::path>& shader_dir = {}, const GeneratedSources& generated = {});
+  ~Program();
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+  GLuint id() const { return id_; }
+  GLint uniform(const char* name) const;
+
+ private:
+  const GlApi& gl_;
+  GLuint id_ = 0;
+};
+
+}  // namespace dusk::gl

@@ -1,0 +1,84 @@
+// The render section of a scene file: what `dusk render` draws and writes.
+//
+//   render:
+//     resolution: [960, 540]          # pixels
+//     frames: 48
+//     time: {start: 5.5, end: 21.0}   # local solar hours of the first and last frame, or
+//     time: {utc_start: 2026-06-21T04:00:00Z, utc_end: 2026-06-21T20:00:00Z, step: 1200}
+//                                     # UTC instants every `step` seconds (frames follow)
+//     output: renders/island.####.exr # '#' run or %04d: the frame number
+//     preview: renders/island.####.png  # optional, through OpenColorIO (view below)
+//     view: ACES 1.0 - SDR Video
+//     exposure: 0.0                   # stops applied to the previews only
+//     sun: {latitude: 35, declination: 10, intensity: 3.0, ambient: 0.35}   # orbit model, or
+//     sun: {model: spa, latitude: 35, longitude: 24.5, elevation: 0, pressure: 1013.25,
+//           temperature: 12, delta_t: 69.2}  # the real sun (NREL SPA) for a UTC timeline
+//     terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 2,
+//               grid: 32, lod_distance: 300, material_scale: 24}
+//     sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300}
+//     camera:                         # at least 2 keyframes, by frame number
+//       - {frame: 0, position: [-900, 160, 900], look_at: [0, 20, 0], fov: 50}
+//       - {frame: 47, position: [900, 200, 700], look_at: [0, 30, 0], fov: 45}
+//
+// Relative output paths are relative to the current directory. Every asset name must be an asset
+// of the scene's bake section made by the right generator.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dusk/config.h"
+#include "dusk/frames.h"
+#include "dusk/bake/scene.h"
+#include "dusk/post/stack.h"
+#include "dusk/sequence/animation.h"
+#include "dusk/scene/grass.h"
+#include "dusk/scene/water.h"
+#include "dusk/sequence/samples.h"
+#include "dusk/light/sun.h"
+
+namespace dusk::render {
+
+// The renderer's depth range (metres): nothing nearer than kNearPlane is drawn (or can be in focus).
+inline constexpr double kNearPlane = 0.5, kFarPlane = 20000.0;
+
+struct RenderSettings {
+  int width = 960, height = 540;
+  int samples = 1;  // renders per frame, averaged (--samples overrides)
+  sequence::ShutterSettings shutter;  // motion_blur: exact, over the samples
+  sequence::LensSettings lens;        // depth_of_field: a thin lens, over the samples
+  bool motion_vectors = false;  // screen-space motion vectors as extra EXR channels
+  bool blender_aov_names = false;  // aov_names: blender (multilayer names) instead of nuke
+  std::vector<post::PostEffectSettings> post;  // the post-process stack, in order
+  sequence::Timeline timeline = sequence::Timeline::day(5.5, 21.0, 48);  // frames and their times
+  FramePattern output;
+  std::optional<FramePattern> preview;
+  std::string view;
+  double exposure = 0;
+  light::SunSettings sun;
+  std::string heightmap, normal_map, materials;
+  int stride = 2;             // heightmap texels per quad at the finest LOD level
+  int grid = 32;              // quads per LOD patch side
+  double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
+  double material_scale = 24;
+  bool blinn = false;  // terrain.specular: blinn (half vector) instead of phong (reflection vector)
+  std::string dome, gradient, stars;
+  double sky_intensity = 1.0;
+  double star_exposure = 300;
+  // Clouds (optional): a cloud_volume asset mapped on a plane `cloud_height` metres up, one
+  // volume tile per `cloud_scale` metres, z = time (one volume depth per `cloud_period` seconds),
+  // moved by the report's wind model (seeded by the scene seed).
+  std::string clouds;  // empty: no clouds
+  double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
+  sequence::WindParams wind;  // the clouds' drift, the grass's waving and the water's scrolling
+  scene::GrassSettings grass;  // grass.texture empty: none
+  scene::WaterSettings water;  // water.normals empty: none
+  std::vector<sequence::CameraKey> camera;  // time = frame number
+};
+
+// Reads and checks doc's `render` section against the scene's assets; config Errors (exit 2).
+RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeScene& scene);
+
+}  // namespace dusk::render

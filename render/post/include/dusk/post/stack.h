@@ -1,0 +1,88 @@
+// The post-process stack (report chapter 6): effects listed in the scene, each one or more
+// full-screen fragment shaders under shaders/post/, applied in order to the accumulated frame
+// with ping-pong targets, before the frame is written and shown through the OCIO view.
+//
+// As in the report, uniforms are bound by name when a shader declares them: `depth` (the frame's
+// depth, GL window depth of its pinhole sample), `image0` (this pass's input: the previous pass's
+// output, the frame for the first), `image1` (the effect's input), `finalImage0` (the previous
+// frame's final image; the frame itself for the first frame), `time` (scene seconds),
+// `resolution` and `near_far`; and each effect parameter by its name.
+//
+// Effects (parameters and defaults: postEffects()):
+//   exposure        2^-ev100 (dusk's scene units are relative: EV100 0 leaves the image as is,
+//                   +1 halves it), or auto: the log-average luminance brought to `key`, adapting
+//                   at `speed` per second of scene time (frame-dependent)
+//   glow            the report's separable glow: bright parts blurred along x, then y, added
+//   glow_single     the same glow in one N² pass (the report's first version, for comparison)
+//   depth_of_field  the report's post DoF: half-circle kernel, x then y, focus at the centre's
+//                   depth or a fixed distance
+//   ghosting        the report's ghosting motion blur (frame-dependent)
+//   edges           Sobel edges of depth and luminance, darkened
+//   underwater      wobble, tint and distance fog
+// Frame-dependent effects need the previous frame: a sequence using them renders in order in one
+// run (dusk render says so); a frame range restarts them at its first frame.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dusk/gl/context.h"
+#include "dusk/gl/framebuffer.h"
+#include "dusk/gl/shader.h"
+#include "dusk/gl/pass_clock.h"
+
+namespace dusk::post {
+
+struct PostParam {
+  std::string name;
+  int count;  // 1: a number; 3: a colour or vector
+  double lo, hi;
+  std::vector<double> fallback;
+  std::string meaning;
+};
+
+struct PostEffectSpec {
+  std::string name;
+  std::vector<std::string> passes;  // shaders/post/<pass>.frag, in order
+  std::vector<PostParam> params;
+  std::string summary;
+};
+
+// Every effect dusk has, with its parameters.
+const std::vector<PostEffectSpec>& postEffects();
+const PostEffectSpec* findPostEffect(const std::string& name);
+
+struct PostEffectSettings {
+  std::string name;
+  std::map<std::string, std::vector<double>> params;  // every parameter, defaults filled in
+  bool frameDependent() const;                         // ghosting, auto exposure
+};
+
+class PostStack {
+ public:
+  PostStack(const gl::GlContext& context, const std::vector<PostEffectSettings>& effects, int width, int height,
+            const std::optional<std::filesystem::path>& shader_dir);
+  ~PostStack();
+  // Applies the effects to `frame` (with its depth texture) and returns the target holding the
+  // result; `clock` times each effect as "post.<name>".
+  const gl::Framebuffer& apply(const gl::Framebuffer& frame, GLuint depth_texture, double seconds, double frame_seconds, double near, double far,
+                           gl::PassClock& clock);
+
+ private:
+  struct Pass;
+  const gl::GlContext& context_;
+  const gl::GlApi& gl_;
+  const std::vector<PostEffectSettings>& effects_;
+  std::vector<std::vector<std::unique_ptr<Pass>>> passes_;  // per effect
+  std::unique_ptr<gl::Framebuffer> targets_[3], final_, luminance_;
+  std::unique_ptr<gl::Program> luminance_program_;
+  GLuint vao_ = 0;
+  bool have_final_ = false;
+  std::optional<double> adapted_log_luminance_;
+};
+
+}  // namespace dusk::post
