@@ -174,10 +174,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   const int samples = options.samples > 0 ? options.samples : s.samples;
   // Grass stands on the finest LOD level; where that level morphs toward the next (from 70% of its
   // range), the terrain drops away from the blades' roots.
-  if (!s.grass.texture.empty() && 0.7 * s.lod_distance < 1.5 * s.grass.box) {
+  if (!s.grass.texture.empty() && 0.7 * s.terrain.lod_distance < 1.5 * s.grass.box) {
     spdlog::warn("grass reaches {:.0f} m from the camera but the terrain's finest LOD level starts morphing at {:.0f} m: grass may float "
                  "there; raise terrain.lod_distance to {:.0f} or lower grass.box",
-                 1.5 * s.grass.box, 0.7 * s.lod_distance, std::ceil(1.5 * s.grass.box / 0.7));
+                 1.5 * s.grass.box, 0.7 * s.terrain.lod_distance, std::ceil(1.5 * s.grass.box / 0.7));
   }
   for (const post::PostEffectSettings& e : s.post) {
     if (e.frameDependent()) {
@@ -196,8 +196,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (s.preview) output::Preview check(s.view);  // a bad view is a usage error before any work
 
   // Bake what the render needs (cached assets are only checked).
-  std::vector<std::string> needed = {s.dome, s.gradient, s.stars, s.heightmap, s.normal_map, s.materials};
-  for (const std::string* optional : {&s.clouds, &s.grass.texture, &s.water.normals}) {
+  std::vector<std::string> needed = {s.sky.dome, s.sky.gradient, s.sky.stars, s.terrain.heightmap, s.terrain.normal_map, s.terrain.materials};
+  for (const std::string* optional : {&s.sky.clouds, &s.grass.texture, &s.water.normals}) {
     if (!optional->empty()) needed.push_back(*optional);
   }
   const std::vector<size_t> order = bake::bakeOrder(scene, needed);

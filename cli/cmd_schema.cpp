@@ -1,19 +1,32 @@
-// dusk schema [--markdown]: the generator parameter reference, from the registry itself.
-#include "dusk/gen/registry.h"
+// dusk schema [--markdown | --json]: the reference of every scene key (docs/config.md), or the
+// JSON Schema of the scene file, from the declarations in the code.
 #include "commands.h"
+
+#ifdef DUSK_HAVE_RENDER
+#include "dusk/render/settings.h"
+#endif
 
 namespace dusk::cli {
 
+std::vector<bake::SceneSection> sceneSections() {
+#ifdef DUSK_HAVE_RENDER
+  return {render::renderSection()};
+#else
+  return {};
+#endif
+}
+
 void addSchemaCommand(CLI::App& app, SchemaOptions& options) {
-  CLI::App* cmd = app.add_subcommand("schema", "print every generator's parameters (JSON with --json, Markdown with --markdown)");
-  cmd->add_flag("--markdown", options.markdown, "Markdown tables, as in docs/config.md");
+  CLI::App* cmd = app.add_subcommand("schema", "print the scene file's JSON Schema (--json, the default) or its reference, docs/config.md (--markdown)");
+  cmd->add_flag("--markdown", options.markdown, "the Markdown reference, as docs/config.md");
 }
 
 int runSchema(const GlobalOptions& global, const SchemaOptions& options) {
+  const std::vector<bake::SceneSection> sections = sceneSections();
   if (options.markdown && !global.json) {
-    std::fputs(gen::schemaMarkdown().c_str(), stdout);
+    std::fputs(bake::sceneMarkdown(sections).c_str(), stdout);
   } else {
-    std::fputs((gen::schemaJson().dump(2) + "\n").c_str(), stdout);
+    std::fputs((bake::sceneJsonSchema(sections).dump(2) + "\n").c_str(), stdout);
   }
   return 0;
 }

@@ -19,6 +19,8 @@ namespace dusk::cli {
 
 // The top-level sections of a scene file besides `bake` (and `seed`), each read by its stage.
 inline const std::vector<std::string> kOtherSections = {"render"};
+// Their references (the render section when dusk is built with the renderer).
+std::vector<bake::SceneSection> sceneSections();
 
 // Options shared by every subcommand (accepted before or after the subcommand name).
 struct GlobalOptions {

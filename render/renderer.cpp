@@ -146,28 +146,28 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
   }
 
   // Dome: the baked geodesic sphere (its .drc).
-  io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.dome, 0, "dome")), "dome");
+  io::DecodedMesh dome = io::decodeDraco(readFile(fileOf(assets, s.sky.dome, 0, "dome")), "dome");
   gpu_->dome.upload(gl, &dome.mesh.positions[0].x, dome.mesh.positions.size() * 3, 3, dome.mesh.indices);
   // Terrain: the heightmap as an R32F texture, drawn through the quadtree LOD.
-  io::Heightmap height = io::readHeightmap(fileOf(assets, s.heightmap, 0, "heightmap"));
+  io::Heightmap height = io::readHeightmap(fileOf(assets, s.terrain.heightmap, 0, "heightmap"));
   gl.CreateTextures(GL_TEXTURE_2D, 1, &gpu_->heights);
   gl.TextureStorage2D(gpu_->heights, 1, GL_R32F, height.width, height.height);
   gl.TextureSubImage2D(gpu_->heights, 0, 0, 0, height.width, height.height, GL_RED, GL_FLOAT, height.z.data());
   const auto [lo_it, hi_it] = std::minmax_element(height.z.begin(), height.z.end());
-  gpu_->lod = std::make_unique<scene::TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride, s.grid, s.lod_distance);
-  uploadPatchGrid(gpu_->full, gl, s.grid, s.grid);
-  uploadPatchGrid(gpu_->quadrant, gl, s.grid, s.grid / 2);
+  gpu_->lod = std::make_unique<scene::TerrainLod>(height.width, height.height, height.texel_size, *lo_it, *hi_it, s.terrain.stride, s.terrain.grid, s.terrain.lod_distance);
+  uploadPatchGrid(gpu_->full, gl, s.terrain.grid, s.terrain.grid);
+  uploadPatchGrid(gpu_->quadrant, gl, s.terrain.grid, s.terrain.grid / 2);
 
-  gpu_->gradient = gl::texture2D(gl, io::readExr(fileOf(assets, s.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
+  gpu_->gradient = gl::texture2D(gl, io::readExr(fileOf(assets, s.sky.gradient, 0, "sky gradient")), {"R", "G", "B", "A"}, GL_RGBA16F,
                              GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-  const auto& star_files = assets.at(s.stars);
-  if (star_files.size() < 2) throw runtimeError(fmt::format("the star asset {} has no equirect map: set equirect_width > 0", s.stars));
+  const auto& star_files = assets.at(s.sky.stars);
+  if (star_files.size() < 2) throw runtimeError(fmt::format("the star asset {} has no equirect map: set equirect_width > 0", s.sky.stars));
   gpu_->stars = gl::texture2D(gl, io::readExr(star_files[1]), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
-  gpu_->normals = gl::texture2D(gl, io::readExr(fileOf(assets, s.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
+  gpu_->normals = gl::texture2D(gl, io::readExr(fileOf(assets, s.terrain.normal_map, 0, "normal map")), {"R", "G", "B"}, GL_RGBA16F,
                             GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-  gpu_->maps = scene::TerrainMaps{gpu_->heights, gpu_->normals, height.width, height.height, height.texel_size, *lo_it, *hi_it, s.stride};
+  gpu_->maps = scene::TerrainMaps{gpu_->heights, gpu_->normals, height.width, height.height, height.texel_size, *lo_it, *hi_it, s.terrain.stride};
   // Materials: the four layers as texture arrays (albedo and detail normals), mipmapped.
-  std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.materials, 0, "materials"));
+  std::vector<io::ExrPart> layers = io::readExrParts(fileOf(assets, s.terrain.materials, 0, "materials"));
   std::vector<const Image*> layer_images;
   for (const io::ExrPart& part : layers) layer_images.push_back(&part.image);
   gpu_->albedo = gl::textureArray(gl, layer_images, {"albedo.R", "albedo.G", "albedo.B"}, GL_RGBA16F);
@@ -186,8 +186,8 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
   }
   gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_specular"), spec[0], spec[1], spec[2], spec[3]);
   gl.ProgramUniform4f(tp, gpu_->terrain->uniform("layer_shininess"), shine[0], shine[1], shine[2], shine[3]);
-  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.material_scale));
-  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("blinn"), s.blinn ? 1 : 0);
+  gl.ProgramUniform1f(tp, gpu_->terrain->uniform("material_scale"), static_cast<float>(s.terrain.material_scale));
+  gl.ProgramUniform1i(tp, gpu_->terrain->uniform("blinn"), s.terrain.blinn ? 1 : 0);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("normal_map"), 0);
   scene::setTerrainUniforms(gl, *gpu_->terrain, gpu_->maps, 6);
   gl.ProgramUniform1i(tp, gpu_->terrain->uniform("albedo"), 1);
@@ -195,13 +195,13 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
   const GLuint sp = gpu_->sky->id();
   gl.ProgramUniform1i(sp, gpu_->sky->uniform("gradient"), 3);
   gl.ProgramUniform1i(sp, gpu_->sky->uniform("stars"), 4);
-  gl.ProgramUniform1f(sp, gpu_->sky->uniform("sky_intensity"), static_cast<float>(s.sky_intensity));
-  gl.ProgramUniform1f(sp, gpu_->sky->uniform("star_exposure"), static_cast<float>(s.star_exposure));
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("sky_intensity"), static_cast<float>(s.sky.intensity));
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("star_exposure"), static_cast<float>(s.sky.star_exposure));
   // Clouds: the volume's first channel (report: Y density; nubis: R, Perlin-Worley) as a 3D texture.
   gl.ProgramUniform1i(sp, gpu_->sky->uniform("clouds"), 5);
-  gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_amount"), s.clouds.empty() ? 0.0f : 1.0f);
-  if (!s.clouds.empty()) {
-    std::vector<io::ExrPart> slices = io::readExrParts(fileOf(assets, s.clouds, 0, "clouds"));
+  gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_amount"), s.sky.clouds.empty() ? 0.0f : 1.0f);
+  if (!s.sky.clouds.empty()) {
+    std::vector<io::ExrPart> slices = io::readExrParts(fileOf(assets, s.sky.clouds, 0, "clouds"));
     const int w = slices.at(0).image.width, h = slices.at(0).image.height, d = static_cast<int>(slices.size());
     std::vector<float> voxels;
     voxels.reserve(static_cast<size_t>(w) * h * d);
@@ -215,15 +215,15 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) gl.TextureParameteri(gpu_->clouds, wrap, GL_REPEAT);
     gl.TextureParameteri(gpu_->clouds, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TextureParameteri(gpu_->clouds, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_height"), static_cast<float>(s.cloud_height));
-    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_scale"), static_cast<float>(s.cloud_scale));
-    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_cover"), static_cast<float>(s.cloud_cover));
-    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_softness"), static_cast<float>(s.cloud_softness));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_height"), static_cast<float>(s.sky.cloud_height));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_scale"), static_cast<float>(s.sky.cloud_scale));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_cover"), static_cast<float>(s.sky.cloud_cover));
+    gl.ProgramUniform1f(sp, gpu_->sky->uniform("cloud_softness"), static_cast<float>(s.sky.cloud_softness));
   }
   // Grass where the terrain is grass: from halfway into the grass layer's blend to where snow begins.
   if (!s.grass.texture.empty()) {
     const Image blades = io::readExr(fileOf(assets, s.grass.texture, 0, "grass"));
-    gpu_->grass = std::make_unique<scene::GrassPass>(context, s.grass, static_cast<uint64_t>(s.wind.seed), blades, gpu_->maps,
+    gpu_->grass = std::make_unique<scene::GrassPass>(context, s.grass, static_cast<uint64_t>(s.sky.wind.seed), blades, gpu_->maps,
                                               grass_start + 0.5 * grass_blend, snow_start, shader_dir);
   }
   if (!s.water.normals.empty()) {
@@ -351,7 +351,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     scene::setLightUniforms(gl, *gpu_->sky, sun, eye);
     gl.ProgramUniform1f(sp, gpu_->sky->uniform("sun_u"), static_cast<float>(gradientU(sun.elevation_deg)));
     gl.ProgramUniform3f(sp, gpu_->sky->uniform("cloud_offset"), static_cast<float>(wind.offset.x), static_cast<float>(wind.offset.y),
-                        static_cast<float>(std::fmod(seconds / s.cloud_period, 1.0)));
+                        static_cast<float>(std::fmod(seconds / s.sky.cloud_period, 1.0)));
     gl.BindTextureUnit(3, gpu_->gradient);
     gl.BindTextureUnit(4, gpu_->stars);
     if (gpu_->clouds) gl.BindTextureUnit(5, gpu_->clouds);
@@ -393,7 +393,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   sun = light::sunAt(s.sun, time);
   pose = gpu_->camera->at(t);
   seconds = time.seconds;
-  wind = sequence::windAt(s.wind, seconds);
+  wind = sequence::windAt(s.sky.wind, seconds);
   // The LOD follows the pinhole eye in every view (the lens samples and the reflection too).
   patches = lod.select(pose.position);
   const glm::dmat4 pinhole = viewOf(pose);
@@ -515,7 +515,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   out.depth = std::move(depth);
 
   auto& attributes = out.attributes;
-  const sequence::WindState frame_wind = sequence::windAt(s.wind, frame_time.seconds);
+  const sequence::WindState frame_wind = sequence::windAt(s.sky.wind, frame_time.seconds);
   attributes["frame"] = frame;
   attributes["terrain_patches"] = static_cast<int>(patch_count);
   attributes["samples"] = samples;
@@ -529,7 +529,7 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   }
   attributes["sun_elevation"] = static_cast<float>(frame_sun.elevation_deg);
   attributes["sun_azimuth"] = static_cast<float>(frame_sun.azimuth_deg);
-  if (!s.clouds.empty()) attributes["wind_direction"] = static_cast<float>(frame_wind.angle_deg);
+  if (!s.sky.clouds.empty()) attributes["wind_direction"] = static_cast<float>(frame_wind.angle_deg);
   attributes["sun_direction"] = fmt::format("{:.6f} {:.6f} {:.6f}", frame_sun.direction.x, frame_sun.direction.y, frame_sun.direction.z);
   // EXR's standard matrices use row vectors (p' = p M): store the transposes of GL's column-vector ones.
   // glm's m[c][r] is column c, row r of the GL matrix, i.e. row c, column r of its transpose.

@@ -269,6 +269,43 @@ void writeVolume(ArtifactSink& sink, const std::string& name, const Volume& v, b
 
 bool divides(int a, int b) { return b % a == 0; }
 
+struct CloudVolumeRecipe {
+  std::string method = "nubis";
+  ReportCloudParams report;
+  NubisParams nubis;
+  bool atlas = true;
+  std::string precision = "half";
+};
+
+const Schema<CloudVolumeRecipe>& cloudVolumeSchema() {
+  using R = CloudVolumeRecipe;
+  static const Schema<R> schema =
+      Schema<R>()
+          .choice("method", &R::method, {"report", "nubis"},
+                  "report: the report's layered value noise; nubis: shape (Perlin-Worley + Worley fBm), detail and curl textures")
+          .integer("size", [](auto& r) -> auto& { return r.report.size; }, 8, 256, "texels", "report: edge of the cube")
+          .integer("cells", [](auto& r) -> auto& { return r.report.cells; }, 1, 256, "cells",
+                   "report: lattice cells of the finest layer per axis (divides size; divisible by 2^(layers-1))")
+          .integer("layers", [](auto& r) -> auto& { return r.report.layers; }, 1, 8, "", "report: number of layers (octaves)")
+          .number("gain", [](auto& r) -> auto& { return r.report.gain; }, 0.0, 1.0, "", "report: weight of each finer layer against the coarser sum")
+          .integer("blur", [](auto& r) -> auto& { return r.report.blur; }, 0, 8, "texels", "report: box blur radius after each combination")
+          .number("cover", [](auto& r) -> auto& { return r.report.cover; }, 0.0, 1.0, "", "report: exponential filter cloud cover cut-off")
+          .number("sharpness", [](auto& r) -> auto& { return r.report.sharpness; }, 0.5, 0.9999, "",
+                  "report: exponential filter sharpness (closer to 1: softer)")
+          .integer("shape_size", [](auto& r) -> auto& { return r.nubis.shape_size; }, 8, 256, "texels", "nubis: edge of the RGBA shape volume")
+          .integer("shape_cells", [](auto& r) -> auto& { return r.nubis.shape_cells; }, 1, 32, "cells",
+                   "nubis: base Worley/Perlin cells of the shape volume (divides shape_size)")
+          .integer("detail_size", [](auto& r) -> auto& { return r.nubis.detail_size; }, 8, 128, "texels", "nubis: edge of the RGB detail volume")
+          .integer("detail_cells", [](auto& r) -> auto& { return r.nubis.detail_cells; }, 1, 32, "cells",
+                   "nubis: base Worley cells of the detail volume (divides detail_size)")
+          .integer("curl_size", [](auto& r) -> auto& { return r.nubis.curl_size; }, 8, 1024, "texels", "nubis: edge of the 2D curl-noise map")
+          .integer("curl_cells", [](auto& r) -> auto& { return r.nubis.curl_cells; }, 1, 64, "cells",
+                   "nubis: Perlin cells of the curl potential (divides curl_size)")
+          .boolean("atlas", &R::atlas, "also write each volume as a 2D flipbook atlas")
+          .choice("precision", &R::precision, {"half", "float"}, "EXR pixel type");
+  return schema;
+}
+
 }  // namespace
 
 Generator cloudVolumeGenerator() {
@@ -277,24 +314,7 @@ Generator cloudVolumeGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "Tileable 3D cloud noise: the report's layered value-noise volume (method report) or Nubis-style shape, detail and curl textures (method nubis), as multi-part EXRs with one part per z slice.";
-  g.params = {
-      {"method", ParamType::kChoice, "nubis", "report: the report's layered value noise; nubis: shape (Perlin-Worley + Worley fBm), detail and curl textures", "", 0, 0, {"report", "nubis"}},
-      {"size", ParamType::kInt, 64, "report: edge of the cube", "texels", 8, 256, {}},
-      {"cells", ParamType::kInt, 8, "report: lattice cells of the finest layer per axis (divides size; divisible by 2^(layers-1))", "cells", 1, 256, {}},
-      {"layers", ParamType::kInt, 4, "report: number of layers (octaves)", "", 1, 8, {}},
-      {"gain", ParamType::kFloat, 0.5, "report: weight of each finer layer against the coarser sum", "", 0.0, 1.0, {}},
-      {"blur", ParamType::kInt, 2, "report: box blur radius after each combination", "texels", 0, 8, {}},
-      {"cover", ParamType::kFloat, 0.4, "report: exponential filter cloud cover cut-off", "", 0.0, 1.0, {}},
-      {"sharpness", ParamType::kFloat, 0.97, "report: exponential filter sharpness (closer to 1: softer)", "", 0.5, 0.9999, {}},
-      {"shape_size", ParamType::kInt, 128, "nubis: edge of the RGBA shape volume", "texels", 8, 256, {}},
-      {"shape_cells", ParamType::kInt, 4, "nubis: base Worley/Perlin cells of the shape volume (divides shape_size)", "cells", 1, 32, {}},
-      {"detail_size", ParamType::kInt, 32, "nubis: edge of the RGB detail volume", "texels", 8, 128, {}},
-      {"detail_cells", ParamType::kInt, 4, "nubis: base Worley cells of the detail volume (divides detail_size)", "cells", 1, 32, {}},
-      {"curl_size", ParamType::kInt, 128, "nubis: edge of the 2D curl-noise map", "texels", 8, 1024, {}},
-      {"curl_cells", ParamType::kInt, 4, "nubis: Perlin cells of the curl potential (divides curl_size)", "cells", 1, 64, {}},
-      {"atlas", ParamType::kBool, true, "also write each volume as a 2D flipbook atlas", "", 0, 0, {}},
-      {"precision", ParamType::kChoice, "half", "EXR pixel type", "", 0, 0, {"half", "float"}},
-  };
+  g.params = cloudVolumeSchema().specs();
   static const std::vector<std::string> kReportKeys = {"size", "cells", "layers", "gain", "blur", "cover", "sharpness"};
   static const std::vector<std::string> kNubisKeys = {"shape_size", "shape_cells", "detail_size", "detail_cells", "curl_size", "curl_cells"};
   g.outputs = [](const Params& p) {
@@ -334,34 +354,22 @@ Generator cloudVolumeGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    CloudVolumeRecipe r = cloudVolumeSchema().decode(j);
     io::ExrOptions options;
-    options.half = j["precision"] == "half";
+    options.half = r.precision == "half";
     const uint64_t seed = j["seed"].get<uint64_t>();
-    const bool atlas = j["atlas"].get<bool>();
+    const bool atlas = r.atlas;
     std::map<std::string, ImageAttribute> attrs = {{"generator", std::string("cloud_volume")}, {"seed", std::to_string(seed)}};
-    if (j["method"] == "report") {
-      ReportCloudParams p;
+    if (r.method == "report") {
+      ReportCloudParams& p = r.report;
       p.seed = seed;
-      p.size = j["size"];
-      p.cells = j["cells"];
-      p.layers = j["layers"];
-      p.gain = j["gain"].get<float>();
-      p.blur = j["blur"];
-      p.cover = j["cover"].get<float>();
-      p.sharpness = j["sharpness"].get<float>();
       p.jobs = ctx.jobs;
       attrs["channels"] = std::string("Y: cloud density 0..1");
       writeVolume(sink, "volume", reportClouds(p), atlas, attrs, options);
       return;
     }
-    NubisParams p;
+    NubisParams& p = r.nubis;
     p.seed = seed;
-    p.shape_size = j["shape_size"];
-    p.shape_cells = j["shape_cells"];
-    p.detail_size = j["detail_size"];
-    p.detail_cells = j["detail_cells"];
-    p.curl_size = j["curl_size"];
-    p.curl_cells = j["curl_cells"];
     p.jobs = ctx.jobs;
     attrs["channels"] = fmt::format("R: Perlin-Worley ({0} cells), G/B/A: inverted Worley fBm ({1}, {2}, {3} cells)", p.shape_cells,
                                     2 * p.shape_cells, 4 * p.shape_cells, 8 * p.shape_cells);

@@ -182,22 +182,40 @@ Mesh icosphereMesh(IcosphereMethod method, int n) {
   return mesh;
 }
 
+namespace {
+
+struct IcosphereRecipe {
+  std::string method = "recursive";
+  int level = 4, frequency = 16;
+  std::string glb = "draco";
+  io::DracoOptions draco;
+};
+
+const Schema<IcosphereRecipe>& icosphereSchema() {
+  using R = IcosphereRecipe;
+  static const Schema<R> schema =
+      Schema<R>()
+          .choice("method", &R::method, {"recursive", "frequency"}, "recursive: split each triangle in four, `level` times; frequency: N² triangles per icosahedron face")
+          .integer("level", &R::level, 0, 8, "", "subdivision level for method recursive: V = 10·4^level + 2, F = 20·4^level before seam duplication")
+          .integer("frequency", &R::frequency, 1, 512, "", "frequency N for method frequency: V = 10·N² + 2, F = 20·N² before seam duplication")
+          .choice("glb", &R::glb, {"draco", "uncompressed"}, "payload of the .glb: draco (KHR_draco_mesh_compression) or uncompressed")
+          .integer("position_bits", [](auto& r) -> auto& { return r.draco.position_bits; }, 8, 30, "bits", "Draco quantization of positions")
+          .integer("normal_bits", [](auto& r) -> auto& { return r.draco.normal_bits; }, 4, 30, "bits", "Draco quantization of normals")
+          .integer("uv_bits", [](auto& r) -> auto& { return r.draco.uv_bits; }, 4, 30, "bits", "Draco quantization of UVs")
+          .integer("tangent_bits", [](auto& r) -> auto& { return r.draco.generic_bits; }, 4, 30, "bits", "Draco quantization of tangents")
+          .integer("compression_level", [](auto& r) -> auto& { return r.draco.compression_level; }, 0, 10, "",
+                   "Draco compression level (0 fastest, 10 smallest)");
+  return schema;
+}
+
+}  // namespace
+
 Generator icosphereGenerator() {
   Generator g;
   g.name = "icosphere";
   g.version = 1;
   g.summary = "Geodesic unit sphere (sky domes; meshes for other engines) as Draco .drc and glTF .glb.";
-  g.params = {
-      {"method", ParamType::kChoice, "recursive", "recursive: split each triangle in four, `level` times; frequency: N² triangles per icosahedron face", "", 0, 0, {"recursive", "frequency"}},
-      {"level", ParamType::kInt, 4, "subdivision level for method recursive: V = 10·4^level + 2, F = 20·4^level before seam duplication", "", 0, 8, {}},
-      {"frequency", ParamType::kInt, 16, "frequency N for method frequency: V = 10·N² + 2, F = 20·N² before seam duplication", "", 1, 512, {}},
-      {"glb", ParamType::kChoice, "draco", "payload of the .glb: draco (KHR_draco_mesh_compression) or uncompressed", "", 0, 0, {"draco", "uncompressed"}},
-      {"position_bits", ParamType::kInt, 14, "Draco quantization of positions", "bits", 8, 30, {}},
-      {"normal_bits", ParamType::kInt, 10, "Draco quantization of normals", "bits", 4, 30, {}},
-      {"uv_bits", ParamType::kInt, 12, "Draco quantization of UVs", "bits", 4, 30, {}},
-      {"tangent_bits", ParamType::kInt, 10, "Draco quantization of tangents", "bits", 4, 30, {}},
-      {"compression_level", ParamType::kInt, 7, "Draco compression level (0 fastest, 10 smallest)", "", 0, 10, {}},
-  };
+  g.params = icosphereSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"drc", "glb"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     bool recursive_method = p["method"] == "recursive";
@@ -208,20 +226,15 @@ Generator icosphereGenerator() {
     }
     p.erase(unused);
   };
-  g.generate = [](const Params& p, const GenerateContext&, ArtifactSink& sink) {
-    bool recursive_method = p["method"] == "recursive";
-    int n = recursive_method ? p["level"].get<int>() : p["frequency"].get<int>();
+  g.generate = [](const Params& j, const GenerateContext&, ArtifactSink& sink) {
+    const IcosphereRecipe r = icosphereSchema().decode(j);
+    const bool recursive_method = r.method == "recursive";
+    const int n = recursive_method ? r.level : r.frequency;
     Mesh mesh = icosphereMesh(recursive_method ? IcosphereMethod::kRecursive : IcosphereMethod::kFrequency, n);
-    io::DracoOptions draco;
-    draco.position_bits = p["position_bits"];
-    draco.normal_bits = p["normal_bits"];
-    draco.uv_bits = p["uv_bits"];
-    draco.generic_bits = p["tangent_bits"];
-    draco.compression_level = p["compression_level"];
-    writeFile(sink.file("drc"), io::encodeDraco(mesh, draco).bytes);
+    writeFile(sink.file("drc"), io::encodeDraco(mesh, r.draco).bytes);
     io::GlbOptions glb;
-    glb.draco = p["glb"] == "draco";
-    glb.draco_options = draco;
+    glb.draco = r.glb == "draco";
+    glb.draco_options = r.draco;
     glb.name = recursive_method ? fmt::format("icosphere_l{}", n) : fmt::format("icosphere_f{}", n);
     writeFile(sink.file("glb"), io::encodeGlb(mesh, glb));
   };

@@ -84,13 +84,6 @@ std::vector<float> layerHeight(const std::string& name, int n, uint64_t seed, in
   return fbmField<noise::ValueNoise2>(s, n, 4, 3, jobs, false);  // snow
 }
 
-std::array<float, 3> colorOf(const Params& j, const std::string& key) {
-  auto v = j[key].get<std::vector<double>>();
-  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-}
-
-nlohmann::json jsonColor(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
-
 const std::vector<MaterialLayer>& defaultLayers() {
   // Colours: linear Rec.709 albedos of dry sand, grass, grey rock and snow; specular as the
   // report's (intensity, shininess) pairs.
@@ -101,6 +94,54 @@ const std::vector<MaterialLayer>& defaultLayers() {
       {"snow", {0.85f, 0.87f, 0.90f}, 0.08f, 1.5f, 0.45f, 32.0f},
   };
   return kLayers;
+}
+
+struct MaterialsRecipe {
+  int size = 512;
+  std::vector<MaterialLayer> layers = defaultLayers();
+};
+
+const Schema<MaterialsRecipe>& materialsSchema() {
+  static const Schema<MaterialsRecipe> schema = [] {
+    Schema<MaterialsRecipe> s;
+    s.integer("size", &MaterialsRecipe::size, 64, 4096, "texels", "width and height of every layer");
+    for (size_t i = 0; i < defaultLayers().size(); ++i) {
+      const std::string& name = defaultLayers()[i].name;
+      s.numbers(name + "_color", [i](auto& r) -> auto& { return r.layers[i].color; }, 0.0, 1.0, "", name + " albedo, linear Rec.709")
+          .number(name + "_variation", [i](auto& r) -> auto& { return r.layers[i].variation; }, 0.0, 2.0, "", name + " albedo variation with the height field")
+          .number(name + "_bump", [i](auto& r) -> auto& { return r.layers[i].bump; }, 0.0, 100.0, "", name + " normal strength (height units per texel)")
+          .number(name + "_specular", [i](auto& r) -> auto& { return r.layers[i].specular; }, 0.0, 1.0, "", name + " specular intensity")
+          .number(name + "_shininess", [i](auto& r) -> auto& { return r.layers[i].shininess; }, 1.0, 512.0, "", name + " specular exponent");
+    }
+    return s;
+  }();
+  return schema;
+}
+
+const Schema<GrassParams>& grassSchema() {
+  using P = GrassParams;
+  static const Schema<P> schema = Schema<P>()
+                                 .integer("width", &P::width, 16, 8192, "texels", "texture width (all variants)")
+                                 .integer("height", &P::height, 16, 8192, "texels", "texture height")
+                                 .integer("variants", &P::variants, 1, 16, "", "tuft variants, side by side")
+                                 .integer("blades", &P::blades, 1, 256, "", "blades per variant")
+                                 .numbers("base_color", &P::base_color, 0.0, 1.0, "", "colour at the root, linear Rec.709")
+                                 .numbers("tip_color", &P::tip_color, 0.0, 1.0, "", "colour at the tip")
+                                 .seed(&P::seed);
+  return schema;
+}
+
+const Schema<WaterParams>& waterSchema() {
+  using P = WaterParams;
+  static const Schema<P> schema = Schema<P>()
+                                 .integer("size", &P::size, 16, 2048, "texels", "width and height of a frame")
+                                 .integer("frames", &P::frames, 2, 512, "", "time slices of one loop")
+                                 .integer("cells", &P::cells, 1, 64, "cells", "Perlin cells across a frame (divides size)")
+                                 .integer("time_cells", &P::time_cells, 1, 64, "cells", "Perlin cells along one loop of time")
+                                 .integer("octaves", &P::octaves, 1, 8, "", "fBm octaves")
+                                 .number("strength", &P::strength, 0.0, 100.0, "", "normal strength (noise units per texel, times size / cells)")
+                                 .seed(&P::seed);
+  return schema;
 }
 
 }  // namespace
@@ -183,24 +224,13 @@ Generator terrainMaterialsGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "Tileable sand, grass, rock and snow layers (albedo and normals) as one multi-part EXR with each layer's specular intensity and shininess.";
-  g.params = {{"size", ParamType::kInt, 512, "width and height of every layer", "texels", 64, 4096, {}}};
-  for (const MaterialLayer& l : defaultLayers()) {
-    g.params.push_back({l.name + "_color", ParamType::kColor, jsonColor(l.color), l.name + " albedo, linear Rec.709", "", 0.0, 1.0, {}});
-    g.params.push_back({l.name + "_variation", ParamType::kFloat, l.variation, l.name + " albedo variation with the height field", "", 0.0, 2.0, {}});
-    g.params.push_back({l.name + "_bump", ParamType::kFloat, l.bump, l.name + " normal strength (height units per texel)", "", 0.0, 100.0, {}});
-    g.params.push_back({l.name + "_specular", ParamType::kFloat, l.specular, l.name + " specular intensity", "", 0.0, 1.0, {}});
-    g.params.push_back({l.name + "_shininess", ParamType::kFloat, l.shininess, l.name + " specular exponent", "", 1.0, 512.0, {}});
-  }
+  g.params = materialsSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    const MaterialsRecipe r = materialsSchema().decode(j);
     std::vector<io::ExrPart> parts;
-    for (MaterialLayer l : defaultLayers()) {
-      l.color = colorOf(j, l.name + "_color");
-      l.variation = j[l.name + "_variation"].get<float>();
-      l.bump = j[l.name + "_bump"].get<float>();
-      l.specular = j[l.name + "_specular"].get<float>();
-      l.shininess = j[l.name + "_shininess"].get<float>();
-      Image img = materialLayer(l, j["size"], j["seed"].get<uint64_t>(), ctx.jobs);
+    for (const MaterialLayer& l : r.layers) {
+      Image img = materialLayer(l, r.size, j["seed"].get<uint64_t>(), ctx.jobs);
       img.attributes = {{"generator", std::string("terrain_materials")}, {"layer", l.name},
                         {"specular_intensity", l.specular}, {"shininess", l.shininess},
                         {"color_space", std::string("linear Rec.709")}, {"normal_convention", std::string("opengl, signed xyz")}};
@@ -220,15 +250,7 @@ Generator grassBladesGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "Grass blade texture: variants side by side, tapered curved blades with anti-aliased alpha, RGBA half EXR (premultiplied, as OpenEXR defines).";
-  GrassParams d;
-  g.params = {
-      {"width", ParamType::kInt, d.width, "texture width (all variants)", "texels", 16, 8192, {}},
-      {"height", ParamType::kInt, d.height, "texture height", "texels", 16, 8192, {}},
-      {"variants", ParamType::kInt, d.variants, "tuft variants, side by side", "", 1, 16, {}},
-      {"blades", ParamType::kInt, d.blades, "blades per variant", "", 1, 256, {}},
-      {"base_color", ParamType::kColor, jsonColor(d.base_color), "colour at the root, linear Rec.709", "", 0.0, 1.0, {}},
-      {"tip_color", ParamType::kColor, jsonColor(d.tip_color), "colour at the tip", "", 0.0, 1.0, {}},
-  };
+  g.params = grassSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     if (p["width"].get<int>() < 8 * p["variants"].get<int>()) {
@@ -236,14 +258,7 @@ Generator grassBladesGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext&, ArtifactSink& sink) {
-    GrassParams p;
-    p.seed = j["seed"].get<uint64_t>();
-    p.width = j["width"];
-    p.height = j["height"];
-    p.variants = j["variants"];
-    p.blades = j["blades"];
-    p.base_color = colorOf(j, "base_color");
-    p.tip_color = colorOf(j, "tip_color");
+    const GrassParams p = grassSchema().decode(j);
     Image img = grassBlades(p);
     img.attributes = {{"generator", std::string("grass_blades")}, {"variants", p.variants}, {"alpha", std::string("premultiplied; discard below 0.5")},
                       {"color_space", std::string("linear Rec.709")}};
@@ -261,15 +276,7 @@ Generator waterNormalsGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "Animated tileable water normals: a volume whose z is time, tileable in x, y and time, one EXR part per frame.";
-  WaterParams d;
-  g.params = {
-      {"size", ParamType::kInt, d.size, "width and height of a frame", "texels", 16, 2048, {}},
-      {"frames", ParamType::kInt, d.frames, "time slices of one loop", "", 2, 512, {}},
-      {"cells", ParamType::kInt, d.cells, "Perlin cells across a frame (divides size)", "cells", 1, 64, {}},
-      {"time_cells", ParamType::kInt, d.time_cells, "Perlin cells along one loop of time", "cells", 1, 64, {}},
-      {"octaves", ParamType::kInt, d.octaves, "fBm octaves", "", 1, 8, {}},
-      {"strength", ParamType::kFloat, d.strength, "normal strength (noise units per texel, times size / cells)", "", 0.0, 100.0, {}},
-  };
+  g.params = waterSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     if (p["size"].get<int>() % p["cells"].get<int>() != 0) {
@@ -277,15 +284,9 @@ Generator waterNormalsGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
-    WaterParams p;
-    p.seed = j["seed"].get<uint64_t>();
-    p.size = j["size"];
-    p.frames = j["frames"];
-    p.cells = j["cells"];
-    p.time_cells = j["time_cells"];
-    p.octaves = j["octaves"];
+    WaterParams p = waterSchema().decode(j);
     // Strength per texel in noise units: scale by texels per cell so it does not depend on size.
-    p.strength = j["strength"].get<float>() * static_cast<float>(p.size) / static_cast<float>(p.cells);
+    p.strength = p.strength * static_cast<float>(p.size) / static_cast<float>(p.cells);
     p.jobs = ctx.jobs;
     std::vector<Image> frames = waterNormals(p);
     std::vector<io::ExrPart> parts;

@@ -73,35 +73,51 @@ Image normalMip(const Image& level) {
   return out;
 }
 
+namespace {
+
+struct NormalMapRecipe {
+  std::string heightmap;
+  NormalMapParams map;
+  std::string precision = "half";
+  bool mips = false;
+};
+
+const Schema<NormalMapRecipe>& normalMapSchema() {
+  using R = NormalMapRecipe;
+  static const Schema<R> schema =
+      Schema<R>()
+          .asset("heightmap", &R::heightmap, {"island_heightmap", "heightmap_file"}, "", "the heightmap asset")
+          .required()
+          .choice("method", [](auto& r) -> auto& { return r.map.method; }, {"central", "sobel", "scharr"}, "gradient filter")
+          .choice("convention", [](auto& r) -> auto& { return r.map.convention; }, {"opengl", "directx"},
+                  "green channel: opengl (Y+, north) or directx (Y-)")
+          .choice("edges", [](auto& r) -> auto& { return r.map.edges; }, {"clamp", "wrap"}, "clamp, or wrap for tileable heightmaps")
+          .number("height_scale", [](auto& r) -> auto& { return r.map.height_scale; }, 0.0, 1000.0, "", "exaggeration of the heights")
+          .choice("precision", &R::precision, {"half", "float"}, "EXR pixel type")
+          .boolean("mips", &R::mips, "write every mip level (one EXR part each)");
+  return schema;
+}
+
+}  // namespace
+
 Generator normalMapGenerator() {
   Generator g;
   g.name = "normal_map";
   g.version = 1;
   g.summary = "Tangent-space normals of a heightmap asset (OpenGL or DirectX green), half or float xyz, optional renormalized mip chain.";
-  g.params = {
-      {"heightmap", ParamType::kAsset, nullptr, "the heightmap asset", "", 0, 0, {"island_heightmap", "heightmap_file"}},
-      {"method", ParamType::kChoice, "central", "gradient filter", "", 0, 0, {"central", "sobel", "scharr"}},
-      {"convention", ParamType::kChoice, "opengl", "green channel: opengl (Y+, north) or directx (Y-)", "", 0, 0, {"opengl", "directx"}},
-      {"edges", ParamType::kChoice, "clamp", "clamp, or wrap for tileable heightmaps", "", 0, 0, {"clamp", "wrap"}},
-      {"height_scale", ParamType::kFloat, 1.0, "exaggeration of the heights", "", 0.0, 1000.0, {}},
-      {"precision", ParamType::kChoice, "half", "EXR pixel type", "", 0, 0, {"half", "float"}},
-      {"mips", ParamType::kBool, false, "write every mip level (one EXR part each)", "", 0, 0, {}},
-  };
+  g.params = normalMapSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
     Heightmap h = io::readHeightmap(ctx.inputs.at("heightmap"));
-    NormalMapParams p;
-    p.method = j["method"];
-    p.convention = j["convention"];
-    p.edges = j["edges"];
-    p.height_scale = j["height_scale"].get<float>();
+    NormalMapRecipe r = normalMapSchema().decode(j);
+    NormalMapParams& p = r.map;
     p.jobs = ctx.jobs;
     Image n = normalMap(h, p);
     n.attributes = {{"generator", std::string("normal_map")}, {"kind", std::string("normal_map")}, {"space", std::string("tangent")},
                     {"convention", p.convention}, {"encoding", std::string("signed xyz")}};
     io::ExrOptions options;
-    options.half = j["precision"] == "half";
-    if (!j["mips"].get<bool>()) {
+    options.half = r.precision == "half";
+    if (!r.mips) {
       io::writeExrDirect(sink.file("exr"), n, options);
       return;
     }

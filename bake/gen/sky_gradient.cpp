@@ -20,11 +20,6 @@ std::array<float, 3> mix(const std::array<float, 3>& a, const std::array<float, 
   return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
 }
 
-std::array<float, 3> color(const Params& j, const char* key) {
-  auto v = j[key].get<std::vector<double>>();
-  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-}
-
 }  // namespace
 
 Image skyGradient(const SkyGradientParams& p) {
@@ -51,29 +46,34 @@ Image skyGradient(const SkyGradientParams& p) {
   return img;
 }
 
+namespace {
+
+const Schema<SkyGradientParams>& skyGradientSchema() {
+  using P = SkyGradientParams;
+  static const Schema<P> schema = Schema<P>()
+      .integer("width", &P::width, 2, 4096, "texels", "time-of-day samples (x)")
+      .integer("height", &P::height, 2, 4096, "texels", "zenith-to-horizon samples (y)")
+      .numbers("day_zenith", &P::day_zenith, 0.0, 100.0, "", "day colour at the zenith, linear Rec.709")
+      .numbers("day_horizon", &P::day_horizon, 0.0, 100.0, "", "day colour at the horizon")
+      .numbers("sunset_zenith", &P::sunset_zenith, 0.0, 100.0, "", "sunset colour at the zenith")
+      .numbers("sunset_horizon", &P::sunset_horizon, 0.0, 100.0, "", "sunset colour at the horizon")
+      .numbers("night_zenith", &P::night_zenith, 0.0, 100.0, "", "night colour at the zenith")
+      .numbers("night_horizon", &P::night_horizon, 0.0, 100.0, "", "night colour at the horizon")
+      .number("sunset", &P::sunset, 0.0, 1.0, "", "u of sunset/sunrise (0 = day, 1 = night)")
+      .number("sunset_width", &P::sunset_width, 0.01, 0.5, "", "u range over which day turns to sunset and sunset to night")
+      .number("horizon_exponent", &P::horizon_exponent, 0.05, 10.0, "", "shape of the zenith-to-horizon blend (v^exponent)")
+      .number("night_alpha", &P::night_alpha, 0.0, 1.0, "", "alpha of the dome at full night (0: stars fully visible)");
+  return schema;
+}
+
+}  // namespace
+
 Generator skyGradientGenerator() {
   Generator g;
   g.name = "sky_gradient";
   g.version = 1;
   g.summary = "The report's sky colour gradient: time of day along x, height on the dome along y, alpha at night for the stars; linear RGBA half EXR.";
-  SkyGradientParams d;
-  auto c = [](const std::array<float, 3>& v) {
-    return nlohmann::json::array({static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])});
-  };
-  g.params = {
-      {"width", ParamType::kInt, d.width, "time-of-day samples (x)", "texels", 2, 4096, {}},
-      {"height", ParamType::kInt, d.height, "zenith-to-horizon samples (y)", "texels", 2, 4096, {}},
-      {"day_zenith", ParamType::kColor, c(d.day_zenith), "day colour at the zenith, linear Rec.709", "", 0.0, 100.0, {}},
-      {"day_horizon", ParamType::kColor, c(d.day_horizon), "day colour at the horizon", "", 0.0, 100.0, {}},
-      {"sunset_zenith", ParamType::kColor, c(d.sunset_zenith), "sunset colour at the zenith", "", 0.0, 100.0, {}},
-      {"sunset_horizon", ParamType::kColor, c(d.sunset_horizon), "sunset colour at the horizon", "", 0.0, 100.0, {}},
-      {"night_zenith", ParamType::kColor, c(d.night_zenith), "night colour at the zenith", "", 0.0, 100.0, {}},
-      {"night_horizon", ParamType::kColor, c(d.night_horizon), "night colour at the horizon", "", 0.0, 100.0, {}},
-      {"sunset", ParamType::kFloat, 0.5, "u of sunset/sunrise (0 = day, 1 = night)", "", 0.0, 1.0, {}},
-      {"sunset_width", ParamType::kFloat, 0.2, "u range over which day turns to sunset and sunset to night", "", 0.01, 0.5, {}},
-      {"horizon_exponent", ParamType::kFloat, 1.5, "shape of the zenith-to-horizon blend (v^exponent)", "", 0.05, 10.0, {}},
-      {"night_alpha", ParamType::kFloat, 0.0, "alpha of the dome at full night (0: stars fully visible)", "", 0.0, 1.0, {}},
-  };
+  g.params = skyGradientSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     const double s = p["sunset"], w = p["sunset_width"];
@@ -82,19 +82,7 @@ Generator skyGradientGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext&, ArtifactSink& sink) {
-    SkyGradientParams p;
-    p.width = j["width"];
-    p.height = j["height"];
-    p.day_zenith = color(j, "day_zenith");
-    p.day_horizon = color(j, "day_horizon");
-    p.sunset_zenith = color(j, "sunset_zenith");
-    p.sunset_horizon = color(j, "sunset_horizon");
-    p.night_zenith = color(j, "night_zenith");
-    p.night_horizon = color(j, "night_horizon");
-    p.sunset = j["sunset"].get<float>();
-    p.sunset_width = j["sunset_width"].get<float>();
-    p.horizon_exponent = j["horizon_exponent"].get<float>();
-    p.night_alpha = j["night_alpha"].get<float>();
+    const SkyGradientParams p = skyGradientSchema().decode(j);
     Image img = skyGradient(p);
     img.attributes = {{"generator", std::string("sky_gradient")}, {"color_space", std::string("linear Rec.709")},
                       {"u", std::string("time of day: 0 day, sunset, 1 night")}, {"v", std::string("0 zenith, 1 horizon")}};

@@ -74,19 +74,20 @@ Image starEquirect(const StarFieldParams& p) {
 
 namespace {
 
-StarFieldParams paramsOf(const Params& j) {
-  StarFieldParams p;
-  p.seed = j["seed"].get<uint64_t>();
-  p.size = j["size"];
-  p.count = j["count"];
-  p.radius = j["radius"];
-  p.shade_min = j["shade_min"];
-  p.shade_max = j["shade_max"];
-  p.equirect_width = j["equirect_width"];
-  p.equirect_stars = j["equirect_stars"];
-  p.magnitude_min = j["magnitude_min"];
-  p.magnitude_limit = j["magnitude_limit"];
-  return p;
+const Schema<StarFieldParams>& starFieldSchema() {
+  using P = StarFieldParams;
+  static const Schema<P> schema = Schema<P>()
+      .integer("size", &P::size, 16, 8192, "texels", "width and height of the dome image")
+      .integer("count", &P::count, 0, 1000000, "", "stars in the dome image")
+      .number("radius", &P::radius, 0.01, 1.0, "", "radius of the star circle, as a fraction of half the image")
+      .number("shade_min", &P::shade_min, 0.0, 1.0, "", "darkest star shade in the dome image")
+      .number("shade_max", &P::shade_max, 0.0, 1.0, "", "brightest star shade in the dome image")
+      .integer("equirect_width", &P::equirect_width, 0, 16384, "texels", "width of the equirectangular star map (height = width / 2); 0: none")
+      .integer("equirect_stars", &P::equirect_stars, 0, 10000000, "", "stars on the whole sphere")
+      .number("magnitude_min", &P::magnitude_min, -5.0, 10.0, "mag", "apparent magnitude of the brightest possible star")
+      .number("magnitude_limit", &P::magnitude_limit, -5.0, 15.0, "mag", "apparent magnitude of the faintest star")
+      .seed(&P::seed);
+  return schema;
 }
 
 void annotate(Image& img, const StarFieldParams& p, const char* what, const char* units) {
@@ -104,17 +105,7 @@ Generator starFieldGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "Night-sky stars: the report's square dome image (dome.exr) and an equirectangular radiance star map (equirect.exr).";
-  g.params = {
-      {"size", ParamType::kInt, 1024, "width and height of the dome image", "texels", 16, 8192, {}},
-      {"count", ParamType::kInt, 4000, "stars in the dome image", "", 0, 1000000, {}},
-      {"radius", ParamType::kFloat, 1.0, "radius of the star circle, as a fraction of half the image", "", 0.01, 1.0, {}},
-      {"shade_min", ParamType::kFloat, 0.25, "darkest star shade in the dome image", "", 0.0, 1.0, {}},
-      {"shade_max", ParamType::kFloat, 1.0, "brightest star shade in the dome image", "", 0.0, 1.0, {}},
-      {"equirect_width", ParamType::kInt, 2048, "width of the equirectangular star map (height = width / 2); 0: none", "texels", 0, 16384, {}},
-      {"equirect_stars", ParamType::kInt, 9000, "stars on the whole sphere", "", 0, 10000000, {}},
-      {"magnitude_min", ParamType::kFloat, -1.5, "apparent magnitude of the brightest possible star", "mag", -5.0, 10.0, {}},
-      {"magnitude_limit", ParamType::kFloat, 6.5, "apparent magnitude of the faintest star", "mag", -5.0, 15.0, {}},
-  };
+  g.params = starFieldSchema().specs();
   g.outputs = [](const Params& p) {
     std::vector<std::string> out = {"dome.exr"};
     if (p["equirect_width"].get<int>() > 0) out.push_back("equirect.exr");
@@ -133,7 +124,7 @@ Generator starFieldGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext&, ArtifactSink& sink) {
-    StarFieldParams p = paramsOf(j);
+    const StarFieldParams p = starFieldSchema().decode(j);
     io::ExrOptions half;
     half.half = true;
     Image dome = starDome(p);

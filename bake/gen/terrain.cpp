@@ -145,26 +145,63 @@ Mesh terrainMesh(const Heightmap& h, int stride) {
 
 namespace {
 
-IslandParams islandParams(const Params& j, int jobs) {
-  IslandParams p;
-  p.seed = j["seed"].get<uint64_t>();
-  p.size = j["size"];
-  p.texel_size = j["texel_size"].get<float>();
-  p.height = j["height"].get<float>();
-  p.depth = j["depth"].get<float>();
-  p.noise = j["noise"];
-  p.style = j["style"];
-  p.cells = j["cells"];
-  p.octaves = j["octaves"];
-  p.lacunarity = j["lacunarity"];
-  p.gain = j["gain"].get<float>();
-  p.radius = j["radius"].get<float>();
-  p.falloff = j["falloff"].get<float>();
-  p.erosion_iterations = j["erosion_iterations"];
-  p.talus_angle = j["talus_angle"].get<float>();
-  p.erosion_rate = j["erosion_rate"].get<float>();
-  p.jobs = jobs;
-  return p;
+const Schema<IslandParams>& islandSchema() {
+  using P = IslandParams;
+  static const Schema<P> schema =
+      Schema<P>()
+          .integer("size", &P::size, 16, 8192, "texels", "width and height")
+          .number("texel_size", &P::texel_size, 0.01, 1000.0, "m", "distance between samples")
+          .number("height", &P::height, 0.0, 10000.0, "m", "height of the highest possible peak above the sea")
+          .number("depth", &P::depth, 0.0, 10000.0, "m", "sea floor depth outside the island")
+          .choice("noise", &P::noise, {"perlin", "value"}, "base noise")
+          .choice("style", &P::style, {"fbm", "ridged", "billow"}, "fbm, ridged (1 - |2n - 1|) or billow (|2n - 1|)")
+          .integer("cells", &P::cells, 1, 512, "cells", "noise cells across the map at the lowest octave")
+          .integer("octaves", &P::octaves, 1, 16, "", "fBm octaves")
+          .integer("lacunarity", &P::lacunarity, 2, 4, "", "frequency factor per octave (an integer)")
+          .number("gain", &P::gain, 0.05, 0.95, "", "amplitude factor per octave")
+          .number("radius", &P::radius, 0.05, 1.5, "", "where the island meets the sea, as a fraction of half the map")
+          .number("falloff", &P::falloff, 0.01, 1.5, "", "width of the coast falloff, same unit as radius")
+          .integer("erosion_iterations", &P::erosion_iterations, 0, 1000, "", "thermal erosion passes (0: none)")
+          .number("talus_angle", &P::talus_angle, 1.0, 89.0, "degrees", "slopes steeper than this erode")
+          .number("erosion_rate", &P::erosion_rate, 0.01, 1.0, "", "fraction of the excess moved per pass")
+          .seed(&P::seed);
+  return schema;
+}
+
+struct HeightmapFileRecipe {
+  std::string file;
+  std::string channel;
+  float height_scale = 100.0f;
+  float texel_size = 1.0f;
+};
+
+const Schema<HeightmapFileRecipe>& heightmapFileSchema() {
+  using R = HeightmapFileRecipe;
+  static const Schema<R> schema = Schema<R>()
+                                 .string("file", &R::file, "image file, relative to the scene file")
+                                 .required()
+                                 .string("channel", &R::channel, "channel to use (default: the only one, else Y, else R)")
+                                 .number("height_scale", &R::height_scale, 1e-6, 1e5, "m", "metres per unit of the file's value (8/16-bit files are 0..1)")
+                                 .number("texel_size", &R::texel_size, 0.001, 1000.0, "m", "distance between samples");
+  return schema;
+}
+
+struct TerrainMeshRecipe {
+  std::string heightmap;
+  int stride = 4;
+  std::string glb = "draco";
+  int position_bits = 16;
+};
+
+const Schema<TerrainMeshRecipe>& terrainMeshSchema() {
+  using R = TerrainMeshRecipe;
+  static const Schema<R> schema = Schema<R>()
+                                 .asset("heightmap", &R::heightmap, {"island_heightmap", "heightmap_file"}, "", "the heightmap asset")
+                                 .required()
+                                 .integer("stride", &R::stride, 1, 64, "texels", "use every stride-th sample (1: full resolution)")
+                                 .choice("glb", &R::glb, {"draco", "uncompressed"}, "payload of the .glb")
+                                 .integer("position_bits", &R::position_bits, 8, 30, "bits", "Draco quantization of positions");
+  return schema;
 }
 
 void writeHeightmap(ArtifactSink& sink, const Heightmap& h, std::map<std::string, ImageAttribute> extra) {
@@ -196,23 +233,7 @@ Generator islandHeightmapGenerator() {
   g.version = 1;
   g.seeded = true;
   g.summary = "A procedural island: fBm (ridged, billow) with a radial falloff to the sea and optional thermal erosion; heights in metres, float EXR.";
-  g.params = {
-      {"size", ParamType::kInt, 1024, "width and height", "texels", 16, 8192, {}},
-      {"texel_size", ParamType::kFloat, 2.0, "distance between samples", "m", 0.01, 1000.0, {}},
-      {"height", ParamType::kFloat, 120.0, "height of the highest possible peak above the sea", "m", 0.0, 10000.0, {}},
-      {"depth", ParamType::kFloat, 20.0, "sea floor depth outside the island", "m", 0.0, 10000.0, {}},
-      {"noise", ParamType::kChoice, "perlin", "base noise", "", 0, 0, {"perlin", "value"}},
-      {"style", ParamType::kChoice, "fbm", "fbm, ridged (1 - |2n - 1|) or billow (|2n - 1|)", "", 0, 0, {"fbm", "ridged", "billow"}},
-      {"cells", ParamType::kInt, 4, "noise cells across the map at the lowest octave", "cells", 1, 512, {}},
-      {"octaves", ParamType::kInt, 6, "fBm octaves", "", 1, 16, {}},
-      {"lacunarity", ParamType::kInt, 2, "frequency factor per octave (an integer)", "", 2, 4, {}},
-      {"gain", ParamType::kFloat, 0.5, "amplitude factor per octave", "", 0.05, 0.95, {}},
-      {"radius", ParamType::kFloat, 0.85, "where the island meets the sea, as a fraction of half the map", "", 0.05, 1.5, {}},
-      {"falloff", ParamType::kFloat, 0.35, "width of the coast falloff, same unit as radius", "", 0.01, 1.5, {}},
-      {"erosion_iterations", ParamType::kInt, 0, "thermal erosion passes (0: none)", "", 0, 1000, {}},
-      {"talus_angle", ParamType::kFloat, 35.0, "slopes steeper than this erode", "degrees", 1.0, 89.0, {}},
-      {"erosion_rate", ParamType::kFloat, 0.5, "fraction of the excess moved per pass", "", 0.01, 1.0, {}},
-  };
+  g.params = islandSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     if (p["falloff"].get<double>() > p["radius"].get<double>()) {
@@ -223,7 +244,8 @@ Generator islandHeightmapGenerator() {
     }
   };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
-    IslandParams p = islandParams(j, ctx.jobs);
+    IslandParams p = islandSchema().decode(j);
+    p.jobs = ctx.jobs;
     writeHeightmap(sink, islandHeightmap(p), {{"generator", std::string("island_heightmap")}, {"seed", std::to_string(p.seed)}});
   };
   g.exportName = [](const Params& p) { return fmt::format("island_heightmap_{}", p["size"].get<int>()); };
@@ -235,12 +257,7 @@ Generator heightmapFileGenerator() {
   g.name = "heightmap_file";
   g.version = 1;
   g.summary = "A user's heightmap (PNG 8/16-bit, TIFF, EXR, ...) converted to a dusk heightmap in metres.";
-  g.params = {
-      {"file", ParamType::kString, nullptr, "image file, relative to the scene file", "", 0, 0, {}},
-      {"channel", ParamType::kString, "", "channel to use (default: the only one, else Y, else R)", "", 0, 0, {}},
-      {"height_scale", ParamType::kFloat, 100.0, "metres per unit of the file's value (8/16-bit files are 0..1)", "m", 1e-6, 1e5, {}},
-      {"texel_size", ParamType::kFloat, 1.0, "distance between samples", "m", 0.001, 1000.0, {}},
-  };
+  g.params = heightmapFileSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params& locals) {
     fs::path file = p["file"].get<std::string>();
@@ -268,14 +285,15 @@ Generator heightmapFileGenerator() {
     locals["file"] = fs::absolute(file).string();
   };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    const HeightmapFileRecipe r = heightmapFileSchema().decode(j);
     Image img = io::readImage(ctx.locals.at("file").get<std::string>());
     std::string why;
-    size_t c = *heightChannel(img, j["channel"].get<std::string>(), why);
+    size_t c = *heightChannel(img, r.channel, why);
     Heightmap h;
     h.width = img.width;
     h.height = img.height;
-    h.texel_size = j["texel_size"].get<float>();
-    const float scale = j["height_scale"].get<float>();
+    h.texel_size = r.texel_size;
+    const float scale = r.height_scale;
     h.z.resize(static_cast<size_t>(h.width) * h.height);
     for (int y = 0; y < h.height; ++y) {
       for (int x = 0; x < h.width; ++x) h.at(x, y) = scale * img.at(x, y, c);
@@ -291,25 +309,21 @@ Generator terrainMeshGenerator() {
   g.name = "terrain_mesh";
   g.version = 1;
   g.summary = "A heightmap asset as a grid mesh (positions in metres, normals, UVs, tangents), Draco .drc and glTF .glb.";
-  g.params = {
-      {"heightmap", ParamType::kAsset, nullptr, "the heightmap asset", "", 0, 0, {"island_heightmap", "heightmap_file"}},
-      {"stride", ParamType::kInt, 4, "use every stride-th sample (1: full resolution)", "texels", 1, 64, {}},
-      {"glb", ParamType::kChoice, "draco", "payload of the .glb", "", 0, 0, {"draco", "uncompressed"}},
-      {"position_bits", ParamType::kInt, 16, "Draco quantization of positions", "bits", 8, 30, {}},
-  };
+  g.params = terrainMeshSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"drc", "glb"}; };
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    const TerrainMeshRecipe r = terrainMeshSchema().decode(j);
     Heightmap h = io::readHeightmap(ctx.inputs.at("heightmap"));
-    const int stride = j["stride"];
+    const int stride = r.stride;
     if (stride >= h.width || stride >= h.height) {
       throw runtimeError(fmt::format("stride {} leaves less than two samples of a {}x{} heightmap", stride, h.width, h.height));
     }
     Mesh mesh = terrainMesh(h, stride);
     io::DracoOptions draco;
-    draco.position_bits = j["position_bits"];
+    draco.position_bits = r.position_bits;
     writeFile(sink.file("drc"), io::encodeDraco(mesh, draco).bytes);
     io::GlbOptions glb;
-    glb.draco = j["glb"] == "draco";
+    glb.draco = r.glb == "draco";
     glb.draco_options = draco;
     glb.name = "terrain";
     writeFile(sink.file("glb"), io::encodeGlb(mesh, glb));

@@ -12,38 +12,50 @@
 
 namespace dusk::post {
 
+namespace {
+
+// A parameter: a number (count 1) or `count` numbers, lo..hi.
+FieldSpec param(std::string name, int count, double lo, double hi, std::vector<double> fallback, std::string doc) {
+  FieldSpec f = fieldSpec(std::move(name), count == 1 ? FieldType::kNumber : FieldType::kNumbers, "", std::move(doc), lo, hi);
+  f.count = count;
+  f.fallback = count == 1 ? nlohmann::json(fallback.at(0)) : nlohmann::json(fallback);
+  return f;
+}
+
+}  // namespace
+
 const std::vector<PostEffectSpec>& postEffects() {
   static const std::vector<PostEffectSpec> effects = {
       {"exposure", {"exposure"},
-       {{"ev100", 1, -30, 30, {0.0}, "manual exposure: the image times 2^-ev100"},
-        {"auto", 1, 0, 1, {0.0}, "1: auto-exposure (frame-dependent)"},
-        {"key", 1, 0.001, 10, {0.18}, "auto: the log-average luminance it brings the frame to"},
-        {"speed", 1, 0, 1000, {1.0}, "auto: adaptation rate per second of scene time (0: instant)"}},
+       {param("ev100", 1, -30, 30, {0.0}, "manual exposure: the image times 2^-ev100"),
+        param("auto", 1, 0, 1, {0.0}, "1: auto-exposure (frame-dependent)"),
+        param("key", 1, 0.001, 10, {0.18}, "auto: the log-average luminance it brings the frame to"),
+        param("speed", 1, 0, 1000, {1.0}, "auto: adaptation rate per second of scene time (0: instant)")},
        "exposure before the display view"},
       {"glow", {"glow_h", "glow_v"},
-       {{"radius", 1, 0.5, 64, {8.0}, "blur radius in pixels (Gaussian sigma = radius / 2)"},
-        {"threshold", 1, 0, 1e6, {1.0}, "only light above this glows"},
-        {"strength", 1, 0, 100, {0.3}, "how much of the blurred light is added"}},
+       {param("radius", 1, 0.5, 64, {8.0}, "blur radius in pixels (Gaussian sigma = radius / 2)"),
+        param("threshold", 1, 0, 1e6, {1.0}, "only light above this glows"),
+        param("strength", 1, 0, 100, {0.3}, "how much of the blurred light is added")},
        "separable glow: 2N lookups a pixel"},
       {"glow_single", {"glow_single"},
-       {{"radius", 1, 0.5, 64, {8.0}, "blur radius in pixels"},
-        {"threshold", 1, 0, 1e6, {1.0}, "only light above this glows"},
-        {"strength", 1, 0, 100, {0.3}, "how much of the blurred light is added"}},
+       {param("radius", 1, 0.5, 64, {8.0}, "blur radius in pixels"),
+        param("threshold", 1, 0, 1e6, {1.0}, "only light above this glows"),
+        param("strength", 1, 0, 100, {0.3}, "how much of the blurred light is added")},
        "the same glow in one pass: N² lookups a pixel"},
       {"depth_of_field", {"dof_h", "dof_v"},
-       {{"focus_distance", 1, 0, 1e6, {0.0}, "metres; 0: the depth at the centre of the screen"},
-        {"radius", 1, 0, 64, {6.0}, "pixels of blur at full defocus"},
-        {"range", 1, 0.001, 1e6, {200.0}, "metres from the focus to full defocus"}},
+       {param("focus_distance", 1, 0, 1e6, {0.0}, "metres; 0: the depth at the centre of the screen"),
+        param("radius", 1, 0, 64, {6.0}, "pixels of blur at full defocus"),
+        param("range", 1, 0.001, 1e6, {200.0}, "metres from the focus to full defocus")},
        "the report's post depth of field"},
-      {"ghosting", {"ghosting"}, {{"persistence", 1, 0, 0.99, {0.6}, "the previous final image's share"}},
+      {"ghosting", {"ghosting"}, {param("persistence", 1, 0, 0.99, {0.6}, "the previous final image's share")},
        "the report's ghosting motion blur (frame-dependent)"},
       {"edges", {"edges"},
-       {{"strength", 1, 0, 1, {0.8}, "how dark edges get"}, {"sensitivity", 1, 0, 1000, {2.0}, "edge response per unit of gradient"}},
+       {param("strength", 1, 0, 1, {0.8}, "how dark edges get"), param("sensitivity", 1, 0, 1000, {2.0}, "edge response per unit of gradient")},
        "edge detection"},
       {"underwater", {"underwater"},
-       {{"color", 3, 0, 100, {0.02, 0.09, 0.1}, "the water's colour (scene-linear)"},
-        {"visibility", 1, 0.01, 1e6, {25.0}, "metres to 63% fog"},
-        {"wobble", 1, 0, 100, {1.5}, "pixels of wobble"}},
+       {param("color", 3, 0, 100, {0.02, 0.09, 0.1}, "the water's colour (scene-linear)"),
+        param("visibility", 1, 0.01, 1e6, {25.0}, "metres to 63% fog"),
+        param("wobble", 1, 0, 100, {1.5}, "pixels of wobble")},
        "underwater tint"},
   };
   return effects;

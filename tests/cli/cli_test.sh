@@ -260,14 +260,30 @@ YAML
 }
 
 case_schema_docs() {
+  # docs/config.md is exactly what `dusk schema --markdown` prints.
   run 0 schema --markdown
-  python3 - "$SRC/docs/config.md" <<'PY' || fail "docs/config.md is out of date: paste the output of 'dusk schema --markdown' into it"
-import sys
-doc = open(sys.argv[1]).read()
-assert open("out.txt").read() in doc
-PY
+  diff -u "$SRC/docs/config.md" out.txt >docs.diff || { head -40 docs.diff >&2; fail "docs/config.md is out of date: run 'dusk schema --markdown > docs/config.md'"; }
+  # The JSON Schema, checked by a real validator (python-jsonschema from PyPI): every scene dusk
+  # accepts here passes it, and scenes with an unknown key, a value out of range or a bad type fail.
   run 0 schema --json
-  json out.txt "assert any(g['name']=='icosphere' for g in d)"
+  cp out.txt scene.schema.json
+  local venv="${DUSK_TEST_VENV:-$HOME/.cache/dusk-test/flip-venv}"
+  venv="${venv%/*}/schema-venv"
+  if [[ ! -x "$venv/bin/python" ]] || ! "$venv/bin/python" -c "import jsonschema, yaml" 2>/dev/null; then
+    rm -rf "$venv"
+    if ! { python3 -m venv "$venv" && "$venv/bin/pip" install -q jsonschema==4.23.0 pyyaml; } >pip.log 2>&1; then
+      echo "SKIP: cannot install jsonschema from PyPI into $venv: $(tail -1 pip.log)"
+      exit 77
+    fi
+  fi
+  local scenes=("$SRC/configs/island.yaml" "$SRC"/tests/golden/*/scene.yaml)
+  sed 's/^    level: 5/    levle: 5/' "$SRC/configs/island.yaml" > typo.yaml
+  sed 's/^  samples: [0-9]*/  samples: 999/; t; s/^render:/render:\n  samples: 999/' "$SRC/configs/island.yaml" > range.yaml
+  sed 's/^render:/render:\n  motion_vectors: "yes"/' "$SRC/configs/island.yaml" > type.yaml
+  grep -q levle typo.yaml && grep -q "samples: 999" range.yaml && grep -q '"yes"' type.yaml || fail "could not make the bad scenes"
+  for bad in typo range type; do run 2 render "$bad.yaml" --frames 0; done
+  "$venv/bin/python" "$SRC/tests/cli/check_schema.py" scene.schema.json "${scenes[@]}" -- typo.yaml range.yaml type.yaml \
+    || fail "the JSON Schema disagrees with dusk"
 }
 
 # Image pairs for the diff cases: a reference and variants with known differences (oiiotool).

@@ -46,6 +46,21 @@ BakeScene readBakeScene(const ConfigDocument& doc, const std::vector<std::string
 // order where every asset comes after its inputs; unknown names are a usage error naming them.
 std::vector<size_t> bakeOrder(const BakeScene& scene, const std::vector<std::string>& only);
 
+// A top-level section of the scene file that another stage reads (render), for the reference.
+struct SceneSection {
+  std::string key;
+  std::string doc;                // one line for the top-level table
+  std::vector<FieldSpec> fields;  // its keys
+  std::string markdown;           // more of its reference after its table (e.g. the post effects)
+  nlohmann::json json_schema;     // its JSON Schema
+};
+
+// The reference of the whole scene file (docs/config.md): the reader's rules, the top level, the
+// bake section and every generator, and the other stages' sections.
+std::string sceneMarkdown(const std::vector<SceneSection>& sections);
+// The JSON Schema (draft 2020-12) of the whole scene file.
+nlohmann::json sceneJsonSchema(const std::vector<SceneSection>& sections);
+
 // The embedded default scene (configs/island.yaml).
 ConfigDocument defaultScene();
 

@@ -31,6 +31,7 @@
 
 #include "dusk/config.h"
 #include "dusk/frames.h"
+#include "dusk/schema.h"
 #include "dusk/bake/scene.h"
 #include "dusk/post/stack.h"
 #include "dusk/sequence/animation.h"
@@ -44,6 +45,43 @@ namespace dusk::render {
 // The renderer's depth range (metres): nothing nearer than kNearPlane is drawn (or can be in focus).
 inline constexpr double kNearPlane = 0.5, kFarPlane = 20000.0;
 
+// terrain: the baked heightmap through the LOD, lit with its normal map and material layers.
+struct TerrainSettings {
+  std::string heightmap = "island", normal_map = "island_normals", materials = "materials";  // assets
+  int stride = 2;             // heightmap texels per quad at the finest LOD level
+  int grid = 32;              // quads per LOD patch side
+  double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
+  double material_scale = 24;  // metres per material tile
+  bool blinn = false;  // specular: blinn (half vector) instead of phong (reflection vector)
+};
+
+// sky: the dome, its gradient and stars, and the clouds (optional): a cloud_volume asset mapped on
+// a plane `cloud_height` metres up, one volume tile per `cloud_scale` metres, z = time (one volume
+// depth per `cloud_period` seconds), moved by the report's wind model (seeded by the scene seed).
+struct SkySettings {
+  std::string dome = "sky_dome", gradient = "sky", stars = "stars";  // assets
+  double intensity = 1.0;
+  double star_exposure = 300;
+  std::string clouds;  // cloud_volume asset; empty: no clouds
+  double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
+  sequence::WindParams wind;  // the clouds' drift, the grass's waving and the water's scrolling
+};
+
+// time: local solar hours (start, end) or a UTC timeline (utc_start, utc_end, step).
+struct TimeSettings {
+  double start = 5.5, end = 21.0;    // hours
+  std::string utc_start, utc_end;    // ISO 8601 UTC; empty: a day timeline
+  std::optional<double> step;        // seconds between UTC frames
+};
+
+// camera: keyframes by frame number.
+struct Keyframe {
+  int frame = 0;
+  glm::dvec3 position{0.0}, look_at{0.0};
+  double fov = 50;               // degrees, horizontal
+  std::optional<double> focus;   // metres: a rack focus (every keyframe or none)
+};
+
 struct RenderSettings {
   int width = 960, height = 540;
   int samples = 1;  // renders per frame, averaged (--samples overrides)
@@ -52,31 +90,27 @@ struct RenderSettings {
   bool motion_vectors = false;  // screen-space motion vectors as extra EXR channels
   bool blender_aov_names = false;  // aov_names: blender (multilayer names) instead of nuke
   std::vector<post::PostEffectSettings> post;  // the post-process stack, in order
-  sequence::Timeline timeline = sequence::Timeline::day(5.5, 21.0, 48);  // frames and their times
-  FramePattern output;
+  int frames = 48;     // day timelines
+  TimeSettings time;
+  sequence::Timeline timeline = sequence::Timeline::day(5.5, 21.0, 48);  // from frames and time
+  FramePattern output = *parseFramePattern("renders/island.####.exr");
   std::optional<FramePattern> preview;
-  std::string view;
-  double exposure = 0;
+  std::string view = "ACES 1.0 - SDR Video";
+  double exposure = 0;  // stops, previews only
   light::SunSettings sun;
-  std::string heightmap, normal_map, materials;
-  int stride = 2;             // heightmap texels per quad at the finest LOD level
-  int grid = 32;              // quads per LOD patch side
-  double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
-  double material_scale = 24;
-  bool blinn = false;  // terrain.specular: blinn (half vector) instead of phong (reflection vector)
-  std::string dome, gradient, stars;
-  double sky_intensity = 1.0;
-  double star_exposure = 300;
-  // Clouds (optional): a cloud_volume asset mapped on a plane `cloud_height` metres up, one
-  // volume tile per `cloud_scale` metres, z = time (one volume depth per `cloud_period` seconds),
-  // moved by the report's wind model (seeded by the scene seed).
-  std::string clouds;  // empty: no clouds
-  double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
-  sequence::WindParams wind;  // the clouds' drift, the grass's waving and the water's scrolling
+  TerrainSettings terrain;
+  SkySettings sky;
   scene::GrassSettings grass;  // grass.texture empty: none
   scene::WaterSettings water;  // water.normals empty: none
-  std::vector<sequence::CameraKey> camera;  // time = frame number
+  std::vector<Keyframe> keyframes;
+  std::vector<sequence::CameraKey> camera;  // from keyframes: time = frame number
 };
+
+// The schema of the render section (every key, its type, range, default and doc).
+const Schema<RenderSettings>& renderSchema();
+
+// The render section for the scene file's reference and JSON Schema (bake::sceneMarkdown).
+bake::SceneSection renderSection();
 
 // Reads and checks doc's `render` section against the scene's assets; config Errors (exit 2).
 RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeScene& scene);

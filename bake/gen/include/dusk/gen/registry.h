@@ -1,6 +1,9 @@
 // The generator registry: every asset generator declares its name, version, parameter schema and a
-// pure function from parameters to files. The schema drives config validation (readParams), the
-// recipe's canonical parameters, and the config reference (`dusk schema --markdown`).
+// pure function from parameters to files. The schema (dusk/schema.h: each parameter bound to a
+// member of the generator's parameter struct) drives config validation (readParams), the recipe's
+// canonical parameters, and the config reference (`dusk schema`). A kAsset parameter names another
+// asset of the scene made by one of its `choices`; in the recipe it becomes that asset's key, so a
+// change upstream rebakes everything downstream.
 //
 // A generator must be deterministic: the same parameters (seed included) give the same bytes,
 // whatever GenerateContext::jobs is, on every run.
@@ -17,24 +20,9 @@
 
 #include "dusk/artifact_sink.h"
 #include "dusk/config.h"
+#include "dusk/schema.h"
 
 namespace dusk::gen {
-
-// kColor: three numbers (a linear RGB colour or a vector) each in min..max. kAsset: the name of
-// another asset of the scene whose generator is one of `choices`; in the recipe it becomes that
-// asset's key, so a change upstream rebakes everything downstream.
-enum class ParamType { kInt, kFloat, kBool, kString, kChoice, kColor, kAsset };
-
-struct ParamSpec {
-  std::string name;
-  ParamType type = ParamType::kInt;
-  nlohmann::json fallback;  // the default value
-  std::string doc;          // one line for the docs
-  std::string unit;         // "m", "texels", "" ...
-  double min = 0;           // kInt, kFloat: inclusive range
-  double max = 0;
-  std::vector<std::string> choices;  // kChoice: the values; kAsset: the allowed generators
-};
 
 struct GenerateContext {
   int jobs = 1;  // threads a generator may use; never changes the output
@@ -52,7 +40,7 @@ struct Generator {
   int version = 1;      // bump whenever the output bytes of any recipe change
   std::string summary;  // one line for the docs
   bool seeded = false;  // whether the scene seed is part of the recipe
-  std::vector<ParamSpec> params;
+  std::vector<FieldSpec> params;  // Schema<P>::specs() of the generator's parameter struct P
   // Extensions of the files generate() writes for these params, in order.
   std::function<std::vector<std::string>(const Params&)> outputs;
   // Cross-parameter checks beyond the schema's ranges; throws map.error(key, ...). May add to the
@@ -72,8 +60,10 @@ std::vector<std::string> generatorNames();
 // the scene resolves them). Unknown keys are left for map.finish().
 Params readParams(const Generator& generator, const ConfigMap& map, Params* locals = nullptr);
 
-// The parameter reference of every generator as Markdown (docs/config.md embeds it) or JSON.
+// The parameter reference of every generator as Markdown (a section of docs/config.md), and as
+// JSON Schema: one subschema per generator for a bake asset's mapping (its `generator` key, its
+// `seed` when seeded, its parameters).
 std::string schemaMarkdown();
-nlohmann::json schemaJson();
+nlohmann::json assetJsonSchema(const Generator& generator);
 
 }  // namespace dusk::gen

@@ -33,22 +33,15 @@
 #include "dusk/gl/context.h"
 #include "dusk/gl/framebuffer.h"
 #include "dusk/gl/shader.h"
+#include "dusk/schema.h"
 #include "dusk/gl/pass_clock.h"
 
 namespace dusk::post {
 
-struct PostParam {
-  std::string name;
-  int count;  // 1: a number; 3: a colour or vector
-  double lo, hi;
-  std::vector<double> fallback;
-  std::string meaning;
-};
-
 struct PostEffectSpec {
   std::string name;
   std::vector<std::string> passes;  // shaders/post/<pass>.frag, in order
-  std::vector<PostParam> params;
+  std::vector<FieldSpec> params;  // numbers (kNumber) or colours (kNumbers), by the names the shaders use
   std::string summary;
 };
 
