@@ -148,8 +148,8 @@ const Schema<light::SunSettings>& sunSchema() {
   return schema;
 }
 
-const Schema<TerrainSettings>& terrainSchema() {
-  using S = TerrainSettings;
+const Schema<scene::TerrainSettings>& terrainSchema() {
+  using S = scene::TerrainSettings;
   static const std::vector<std::string> kHeightmaps = {"island_heightmap", "heightmap_file"};
   static const Schema<S> schema =
       Schema<S>()
@@ -179,8 +179,8 @@ const Schema<sequence::WindParams>& windSchema() {
   return schema;
 }
 
-const Schema<SkySettings>& skySchema() {
-  using S = SkySettings;
+const Schema<scene::SkySettings>& skySchema() {
+  using S = scene::SkySettings;
   static const Schema<S> schema =
       Schema<S>()
           .asset("dome", &S::dome, {"icosphere"}, "sky_dome", "the dome mesh")

@@ -6,6 +6,8 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 
+#include <functional>
+
 #include <vector>
 
 #include "dusk/error.h"
@@ -38,6 +40,22 @@ F symbol(void* lib, const char* name, const char* what) {
   return reinterpret_cast<F>(p);
 }
 
+// Runs its function when it goes: the owner of a native handle made inside a constructor that may
+// still throw (members are destroyed then, the destructor is not).
+class Releaser {
+ public:
+  Releaser() = default;
+  Releaser(const Releaser&) = delete;
+  Releaser& operator=(const Releaser&) = delete;
+  ~Releaser() {
+    if (release_) release_();
+  }
+  void set(std::function<void()> release) { release_ = std::move(release); }
+
+ private:
+  std::function<void()> release_;
+};
+
 // --- OSMesa ---------------------------------------------------------------------------------
 class OsmesaContext final : public GlContext {
  public:
@@ -52,16 +70,14 @@ class OsmesaContext final : public GlContext {
                            OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
     ctx_ = create(attribs, nullptr);
     if (!ctx_) throw runtimeError("OSMesa could not create an OpenGL 4.5 core context (is Mesa's llvmpipe too old?); try --gl egl");
+    release_context_.set([this] { destroy_(ctx_); });
     if (!make_current(ctx_, placeholder_, GL_UNSIGNED_BYTE, 1, 1)) throw runtimeError("OSMesaMakeCurrent failed");
     backend_ = GlBackend::kOsmesa;
     platform_ = "osmesa";
     self_ = this;
     load([](const char* name) { return reinterpret_cast<void*>(self_->get_proc_(name)); });
   }
-  ~OsmesaContext() override {
-    if (ctx_) destroy_(ctx_);
-    // The library stays loaded: Mesa does not support being unloaded and reloaded.
-  }
+  // The library stays loaded: Mesa does not support being unloaded and reloaded.
 
  private:
   void* lib_ = nullptr;
@@ -69,6 +85,7 @@ class OsmesaContext final : public GlContext {
   OSMESAproc (*get_proc_)(const char*) = nullptr;
   void (*destroy_)(OSMesaContext) = nullptr;
   unsigned char placeholder_[4] = {};
+  Releaser release_context_;
   static inline thread_local OsmesaContext* self_ = nullptr;
 };
 
@@ -124,6 +141,7 @@ class EglContext final : public GlContext {
       tried += tried.empty() ? "surfaceless" : ", surfaceless";
     }
     if (display_ == EGL_NO_DISPLAY) throw runtimeError(fmt::format("EGL: no display could be initialized (tried {}); try --gl osmesa", tried));
+    release_display_.set([this] { terminate_(display_); });
     if (!bind_api(EGL_OPENGL_API)) throw runtimeError("EGL: eglBindAPI(EGL_OPENGL_API) failed");
     const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
     EGLConfig config = nullptr;
@@ -135,16 +153,12 @@ class EglContext final : public GlContext {
                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     ctx_ = create_context(display_, config, EGL_NO_CONTEXT, context_attribs);
     if (ctx_ == EGL_NO_CONTEXT) throw runtimeError(fmt::format("EGL ({}) could not create an OpenGL 4.5 core context; try --gl osmesa", platform_));
+    release_context_.set([this] { destroy_context_(display_, ctx_); });
     if (!make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_)) throw runtimeError("EGL: eglMakeCurrent without a surface failed");
     backend_ = GlBackend::kEgl;
     self_ = this;
     load([](const char* name) { return self_->get_proc_(name); });
   }
-  ~EglContext() override {
-    if (ctx_ != EGL_NO_CONTEXT) destroy_context_(display_, ctx_);
-    if (display_ != EGL_NO_DISPLAY) terminate_(display_);
-  }
-
  private:
   void* lib_ = nullptr;
   void* (*get_proc_)(const char*) = nullptr;
@@ -152,6 +166,7 @@ class EglContext final : public GlContext {
   EGLContext ctx_ = EGL_NO_CONTEXT;
   PFNEGLTERMINATEPROC terminate_ = nullptr;
   PFNEGLDESTROYCONTEXTPROC destroy_context_ = nullptr;
+  Releaser release_display_, release_context_;  // the context goes first
   static inline thread_local EglContext* self_ = nullptr;
 };
 

@@ -24,41 +24,36 @@ const char* formatName(GLenum format) {
 }  // namespace
 
 Framebuffer::Framebuffer(const GlContext& context, int width, int height, GLenum color_format, bool depth)
-    : gl_(context.gl()), width_(width), height_(height) {
+    : gl_(&context.gl()), width_(width), height_(height) {
+  const GlApi& gl = *gl_;
   if (std::string_view(formatName(color_format)) == "unsupported") {
     DUSK_CHECK(false, "Framebuffer: colour format 0x{:04x}", color_format);
   }
-  gl_.CreateTextures(GL_TEXTURE_2D, 1, &color_);
-  gl_.TextureStorage2D(color_, 1, color_format, width, height);
-  gl_.TextureParameteri(color_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TextureParameteri(color_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl_.TextureParameteri(color_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl_.TextureParameteri(color_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl_.CreateFramebuffers(1, &fbo_);
-  gl_.NamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, color_, 0);
+  color_ = createTexture(gl, GL_TEXTURE_2D);
+  gl.TextureStorage2D(color_.id(), 1, color_format, width, height);
+  gl.TextureParameteri(color_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TextureParameteri(color_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TextureParameteri(color_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TextureParameteri(color_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  fbo_ = createFramebuffer(gl);
+  gl.NamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
   if (depth) {
-    gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth_);
-    gl_.TextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width, height);
-    gl_.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+    depth_ = createTexture(gl, GL_TEXTURE_2D);
+    gl.TextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, width, height);
+    gl.NamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
   }
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
-  gl_.NamedFramebufferDrawBuffers(fbo_, 1, buffers);
-  GLenum status = gl_.CheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER);
+  gl.NamedFramebufferDrawBuffers(fbo_.id(), 1, buffers);
+  GLenum status = gl.CheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw runtimeError(fmt::format("cannot make a {}x{} {} framebuffer (status 0x{:04x})", width, height, formatName(color_format), status));
   }
   context.check("framebuffer creation");
 }
 
-Framebuffer::~Framebuffer() {
-  gl_.DeleteFramebuffers(1, &fbo_);
-  gl_.DeleteTextures(1, &color_);
-  if (depth_) gl_.DeleteTextures(1, &depth_);
-}
-
 void Framebuffer::bind() const {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl_.Viewport(0, 0, width_, height_);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  gl_->Viewport(0, 0, width_, height_);
 }
 
 namespace {
@@ -77,23 +72,23 @@ std::vector<T> flipRows(std::vector<T> v, int width, int height, int channels) {
 
 std::vector<float> Framebuffer::readColor() const {
   std::vector<float> v(static_cast<size_t>(width_) * height_ * 4);
-  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.GetTextureImage(color_, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());
+  gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_->GetTextureImage(color_.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());
   return flipRows(std::move(v), width_, height_, 4);
 }
 
 std::vector<uint8_t> Framebuffer::readBytes() const {
   std::vector<uint8_t> v(static_cast<size_t>(width_) * height_ * 4);
-  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.GetTextureImage(color_, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(v.size()), v.data());
+  gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_->GetTextureImage(color_.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(v.size()), v.data());
   return flipRows(std::move(v), width_, height_, 4);
 }
 
 std::vector<float> Framebuffer::readDepth() const {
-  DUSK_CHECK(depth_, "Framebuffer::readDepth: no depth attachment");
+  DUSK_CHECK(static_cast<bool>(depth_), "Framebuffer::readDepth: no depth attachment");
   std::vector<float> v(static_cast<size_t>(width_) * height_);
-  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.GetTextureImage(depth_, 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());
+  gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_->GetTextureImage(depth_.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(float)), v.data());
   return flipRows(std::move(v), width_, height_, 1);
 }
 

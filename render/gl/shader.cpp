@@ -1,6 +1,7 @@
 #include "dusk/gl/shader.h"
 
 #include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <regex>
 #include <set>
@@ -96,18 +97,17 @@ std::string infoLog(GLuint object, GetIv get_iv, GetLog get_log) {
   return log;
 }
 
-GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std::optional<std::filesystem::path>& dir,
-               const GeneratedSources& generated) {
+ShaderObject compile(const GlApi& gl, GLenum type, const std::string& name, const std::optional<std::filesystem::path>& dir,
+                     const GeneratedSources& generated) {
   ShaderSource src = loadShader(name, dir, generated);
-  GLuint shader = gl.CreateShader(type);
+  ShaderObject shader(gl, gl.CreateShader(type));
   const char* text = src.text.c_str();
-  gl.ShaderSource(shader, 1, &text, nullptr);
-  gl.CompileShader(shader);
+  gl.ShaderSource(shader.id(), 1, &text, nullptr);
+  gl.CompileShader(shader.id());
   GLint ok = 0;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl.GetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
-    gl.DeleteShader(shader);
+    std::string log = infoLog(shader.id(), gl.GetShaderiv, gl.GetShaderInfoLog);
     throw runtimeError(fmt::format("cannot compile shader {}:\n{}", name, mapShaderLog(log, src)));
   }
   return shader;
@@ -118,31 +118,46 @@ GLuint compile(const GlApi& gl, GLenum type, const std::string& name, const std:
 Program::Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
                  const std::optional<std::filesystem::path>& dir, const GeneratedSources& generated)
     : gl_(context.gl()) {
-  GLuint vs = compile(gl_, GL_VERTEX_SHADER, vertex, dir, generated);
-  GLuint fs = 0;
-  try {
-    fs = compile(gl_, GL_FRAGMENT_SHADER, fragment, dir, generated);
-  } catch (...) {
-    gl_.DeleteShader(vs);
-    throw;
-  }
-  id_ = gl_.CreateProgram();
-  gl_.AttachShader(id_, vs);
-  gl_.AttachShader(id_, fs);
-  gl_.LinkProgram(id_);
-  gl_.DeleteShader(vs);
-  gl_.DeleteShader(fs);
+  const ShaderObject vs = compile(gl_, GL_VERTEX_SHADER, vertex, dir, generated);
+  const ShaderObject fs = compile(gl_, GL_FRAGMENT_SHADER, fragment, dir, generated);
+  program_ = ProgramObject(gl_, gl_.CreateProgram());
+  const GLuint id = program_.id();
+  gl_.AttachShader(id, vs.id());
+  gl_.AttachShader(id, fs.id());
+  gl_.LinkProgram(id);
   GLint ok = 0;
-  gl_.GetProgramiv(id_, GL_LINK_STATUS, &ok);
+  gl_.GetProgramiv(id, GL_LINK_STATUS, &ok);
   if (!ok) {
-    std::string log = infoLog(id_, gl_.GetProgramiv, gl_.GetProgramInfoLog);
-    gl_.DeleteProgram(id_);
+    std::string log = infoLog(id, gl_.GetProgramiv, gl_.GetProgramInfoLog);
     throw runtimeError(fmt::format("cannot link shaders {} + {}:\n{}", vertex, fragment, log));
   }
 }
 
-Program::~Program() { gl_.DeleteProgram(id_); }
+GLint Program::uniform(const char* name) const { return gl_.GetUniformLocation(program_.id(), name); }
 
-GLint Program::uniform(const char* name) const { return gl_.GetUniformLocation(id_, name); }
+const Program& Program::set(const char* name, int value) const {
+  gl_.ProgramUniform1i(id(), uniform(name), value);
+  return *this;
+}
+const Program& Program::set(const char* name, float value) const {
+  gl_.ProgramUniform1f(id(), uniform(name), value);
+  return *this;
+}
+const Program& Program::set(const char* name, const glm::vec2& v) const {
+  gl_.ProgramUniform2f(id(), uniform(name), v.x, v.y);
+  return *this;
+}
+const Program& Program::set(const char* name, const glm::vec3& v) const {
+  gl_.ProgramUniform3f(id(), uniform(name), v.x, v.y, v.z);
+  return *this;
+}
+const Program& Program::set(const char* name, const glm::vec4& v) const {
+  gl_.ProgramUniform4f(id(), uniform(name), v.x, v.y, v.z, v.w);
+  return *this;
+}
+const Program& Program::set(const char* name, const glm::mat4& m) const {
+  gl_.ProgramUniformMatrix4fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(m));
+  return *this;
+}
 
 }  // namespace dusk::gl

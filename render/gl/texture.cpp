@@ -27,10 +27,10 @@ GLsizei mipLevels(int width, int height) { return 1 + static_cast<GLsizei>(std::
 
 }  // namespace
 
-GLuint texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v,
-                 bool mipmaps) {
-  GLuint t = 0;
-  gl.CreateTextures(GL_TEXTURE_2D, 1, &t);
+Texture texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v,
+                  bool mipmaps) {
+  Texture texture = createTexture(gl, GL_TEXTURE_2D);
+  const GLuint t = texture.id();
   gl.TextureStorage2D(t, mipmaps ? mipLevels(img.width, img.height) : 1, format, img.width, img.height);
   std::vector<float> data = rgbaOf(img, channels);
   gl.TextureSubImage2D(t, 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, data.data());
@@ -39,14 +39,14 @@ GLuint texture2D(const GlApi& gl, const Image& img, const std::vector<std::strin
   gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_u));
   gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_v));
-  return t;
+  return texture;
 }
 
-GLuint textureArray(const GlApi& gl, const std::vector<const Image*>& layers, const std::vector<std::string>& channels, GLenum format) {
+Texture textureArray(const GlApi& gl, const std::vector<const Image*>& layers, const std::vector<std::string>& channels, GLenum format) {
   if (layers.empty()) throw runtimeError("a texture array needs at least one layer");
   const int w = layers[0]->width, h = layers[0]->height;
-  GLuint t = 0;
-  gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &t);
+  Texture texture = createTexture(gl, GL_TEXTURE_2D_ARRAY);
+  const GLuint t = texture.id();
   gl.TextureStorage3D(t, mipLevels(w, h), format, w, h, static_cast<GLsizei>(layers.size()));
   for (size_t i = 0; i < layers.size(); ++i) {
     if (layers[i]->width != w || layers[i]->height != h) {
@@ -60,7 +60,7 @@ GLuint textureArray(const GlApi& gl, const std::vector<const Image*>& layers, co
   gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.TextureParameteri(t, GL_TEXTURE_WRAP_S, GL_REPEAT);
   gl.TextureParameteri(t, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  return t;
+  return texture;
 }
 
 }  // namespace dusk::gl

@@ -74,14 +74,17 @@ bool PostEffectSettings::frameDependent() const {
   return name == "exposure" && it != params.end() && it->second.at(0) > 0.5;
 }
 
+// The texture units of the post shaders' inputs (uniforms bound by name, as in the report).
+constexpr int kImage0 = 0, kImage1 = 1, kFinalImage0 = 2, kDepth = 3;
+
 struct PostStack::Pass {
   std::unique_ptr<gl::Program> program;
-  GLint image0, image1, final0, depth, time, resolution, near_far;
+  GLint time, near_far;  // set every frame
 };
 
 PostStack::PostStack(const gl::GlContext& context, const std::vector<PostEffectSettings>& effects, int width, int height,
                      const std::optional<std::filesystem::path>& shader_dir)
-    : context_(context), gl_(context.gl()), effects_(effects) {
+    : context_(context), gl_(context.gl()), effects_(effects), full_screen_(gl_) {
   for (const PostEffectSettings& e : effects) {
     const PostEffectSpec* spec = findPostEffect(e.name);
     DUSK_CHECK(spec != nullptr, "PostStack: no effect {}", e.name);
@@ -90,25 +93,15 @@ PostStack::PostStack(const gl::GlContext& context, const std::vector<PostEffectS
       auto p = std::make_unique<Pass>();
       p->program = std::make_unique<gl::Program>(context, "fullscreen.vert", "post/" + name + ".frag", shader_dir);
       const gl::Program& pr = *p->program;
-      p->image0 = pr.uniform("image0");
-      p->image1 = pr.uniform("image1");
-      p->final0 = pr.uniform("finalImage0");
-      p->depth = pr.uniform("depth");
       p->time = pr.uniform("time");
-      p->resolution = pr.uniform("resolution");
       p->near_far = pr.uniform("near_far");
-      // Units: image0 0, image1 1, finalImage0 2, depth 3; parameters by name.
-      for (auto [location, unit] : {std::pair{p->image0, 0}, {p->image1, 1}, {p->final0, 2}, {p->depth, 3}}) {
-        if (location >= 0) gl_.ProgramUniform1i(pr.id(), location, unit);
-      }
-      if (p->resolution >= 0) gl_.ProgramUniform2f(pr.id(), p->resolution, static_cast<float>(width), static_cast<float>(height));
+      pr.set("image0", kImage0).set("image1", kImage1).set("finalImage0", kFinalImage0).set("depth", kDepth);
+      pr.set("resolution", glm::vec2(static_cast<float>(width), static_cast<float>(height)));
       for (const auto& [key, value] : e.params) {
-        const GLint loc = pr.uniform(key.c_str());
-        if (loc < 0) continue;
         if (value.size() == 3) {
-          gl_.ProgramUniform3f(pr.id(), loc, static_cast<float>(value[0]), static_cast<float>(value[1]), static_cast<float>(value[2]));
+          pr.set(key.c_str(), glm::vec3(static_cast<float>(value[0]), static_cast<float>(value[1]), static_cast<float>(value[2])));
         } else {
-          gl_.ProgramUniform1f(pr.id(), loc, static_cast<float>(value[0]));
+          pr.set(key.c_str(), value[0]);
         }
       }
       passes.push_back(std::move(p));
@@ -119,21 +112,17 @@ PostStack::PostStack(const gl::GlContext& context, const std::vector<PostEffectS
   final_ = std::make_unique<gl::Framebuffer>(context, width, height, GL_RGBA32F, false);
   luminance_ = std::make_unique<gl::Framebuffer>(context, 64, 64, GL_RGBA32F, false);
   luminance_program_ = std::make_unique<gl::Program>(context, "fullscreen.vert", "post/luminance.frag", shader_dir);
-  gl_.ProgramUniform1i(luminance_program_->id(), luminance_program_->uniform("image0"), 0);
-  gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("resolution"), 64.0f, 64.0f);
-  gl_.ProgramUniform2f(luminance_program_->id(), luminance_program_->uniform("block"), 1.0f / 64.0f, 1.0f / 64.0f);
-  gl_.CreateVertexArrays(1, &vao_);
+  luminance_program_->set("image0", kImage0).set("resolution", glm::vec2(64.0f, 64.0f)).set("block", glm::vec2(1.0f / 64.0f, 1.0f / 64.0f));
   context.check("post stack set-up");
 }
 
-PostStack::~PostStack() { gl_.DeleteVertexArrays(1, &vao_); }
+PostStack::~PostStack() = default;
 
 const gl::Framebuffer& PostStack::apply(const gl::Framebuffer& frame, GLuint depth_texture, double seconds, double frame_seconds, double near,
                                     double far, gl::PassClock& clock) {
   gl_.Disable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);
   gl_.Disable(GL_BLEND);
-  gl_.BindVertexArray(vao_);
   const gl::Framebuffer* input = &frame;
   for (size_t e = 0; e < effects_.size(); ++e) {
     const PostEffectSettings& effect = effects_[e];
@@ -146,8 +135,8 @@ const gl::Framebuffer& PostStack::apply(const gl::Framebuffer& frame, GLuint dep
       if (effect.frameDependent()) {
         luminance_->bind();
         gl_.UseProgram(luminance_program_->id());
-        gl_.BindTextureUnit(0, input->colorTexture());
-        gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+        gl_.BindTextureUnit(kImage0, input->colorTexture());
+        full_screen_.drawTriangle();
         const std::vector<float> logs = luminance_->readColor();
         double sum = 0;
         for (size_t i = 0; i < logs.size(); i += 4) sum += logs[i];
@@ -160,7 +149,7 @@ const gl::Framebuffer& PostStack::apply(const gl::Framebuffer& frame, GLuint dep
         }
         scale *= effect.params.at("key")[0] / std::exp(*adapted_log_luminance_);
       }
-      for (auto& pass : passes_[e]) gl_.ProgramUniform1f(pass->program->id(), pass->program->uniform("scale"), static_cast<float>(scale));
+      for (auto& pass : passes_[e]) pass->program->set("scale", scale);
     }
     for (auto& pass : passes_[e]) {
       // Ping-pong, never writing what this pass or the effect reads.
@@ -177,11 +166,11 @@ const gl::Framebuffer& PostStack::apply(const gl::Framebuffer& frame, GLuint dep
       gl_.UseProgram(pid);
       if (pass->time >= 0) gl_.ProgramUniform1f(pid, pass->time, static_cast<float>(seconds));
       if (pass->near_far >= 0) gl_.ProgramUniform2f(pid, pass->near_far, static_cast<float>(near), static_cast<float>(far));
-      gl_.BindTextureUnit(0, input->colorTexture());
-      gl_.BindTextureUnit(1, effect_input->colorTexture());
-      gl_.BindTextureUnit(2, have_final_ ? final_->colorTexture() : frame.colorTexture());
-      gl_.BindTextureUnit(3, depth_texture);
-      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl_.BindTextureUnit(kImage0, input->colorTexture());
+      gl_.BindTextureUnit(kImage1, effect_input->colorTexture());
+      gl_.BindTextureUnit(kFinalImage0, have_final_ ? final_->colorTexture() : frame.colorTexture());
+      gl_.BindTextureUnit(kDepth, depth_texture);
+      full_screen_.drawTriangle();
       input = &target;
     }
     clock.end();

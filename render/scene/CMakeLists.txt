@@ -1,2 +1,6 @@
-# dusk_scene: the render passes, one per file (terrain LOD, grass, water ...).
-dusk_module(scene SOURCES grass.cpp pass.cpp terrain_lod.cpp water.cpp PUBLIC dusk_gl dusk_light PRIVATE dusk_noise)
+# dusk_scene: the render passes, one per file (sky, terrain with its LOD, reflection, grass, water,
+# motion vectors), and what they share (pass.h).
+dusk_module(scene
+  SOURCES grass.cpp motion.cpp pass.cpp reflection.cpp sky.cpp terrain.cpp terrain_lod.cpp water.cpp
+  PUBLIC dusk_gl dusk_light
+  PRIVATE dusk_io dusk_noise)

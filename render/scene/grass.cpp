@@ -10,6 +10,7 @@
 #include "dusk/error.h"
 #include "dusk/noise/random.h"
 #include "dusk/gl/texture.h"
+#include "dusk/io/exr_io.h"
 
 namespace dusk::scene {
 
@@ -63,9 +64,11 @@ void uploadStar(gl::GpuMesh& mesh, const gl::GlApi& gl, int quads) {
 
 }  // namespace
 
-GrassPass::GrassPass(const gl::GlContext& context, const GrassSettings& s, uint64_t seed, const Image& texture, const TerrainMaps& maps,
-                     double default_min_height, double default_max_height, const std::optional<std::filesystem::path>& shader_dir)
+GrassPass::GrassPass(const gl::GlContext& context, const GrassSettings& s, uint64_t seed, const std::filesystem::path& blades,
+                     const TerrainMaps& maps, double default_min_height, double default_max_height,
+                     const std::optional<std::filesystem::path>& shader_dir)
     : gl_(context.gl()), settings_(s), maps_(maps), program_(context, "grass.vert", "grass.frag", shader_dir) {
+  const Image texture = io::readExr(blades);
   int variants = 1;
   if (auto it = texture.attributes.find("variants"); it != texture.attributes.end() && std::holds_alternative<int>(it->second)) {
     variants = std::max(1, std::get<int>(it->second));
@@ -80,42 +83,35 @@ GrassPass::GrassPass(const gl::GlContext& context, const GrassSettings& s, uint6
   uploadStar(star_, gl_, s.quads);
   star_.uploadInstances(instances, 2);
   blades_ = gl::texture2D(gl_, texture, {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, true);
-  const GLuint p = program_.id();
-  setTerrainUniforms(gl_, program_, maps, 6);
-  gl_.ProgramUniform1i(p, program_.uniform("normal_map"), 0);
-  gl_.ProgramUniform1i(p, program_.uniform("blades"), 7);
-  gl_.ProgramUniform1f(p, program_.uniform("variants"), static_cast<float>(variants));
-  gl_.ProgramUniform1f(p, program_.uniform("box"), static_cast<float>(s.box));
-  gl_.ProgramUniform2f(p, program_.uniform("blade_size"), static_cast<float>(s.width), static_cast<float>(s.height));
-  gl_.ProgramUniform2f(p, program_.uniform("height_band"), static_cast<float>(s.min_height.value_or(default_min_height)),
-                       static_cast<float>(s.max_height.value_or(default_max_height)));
-  gl_.ProgramUniform1f(p, program_.uniform("min_normal_y"), static_cast<float>(std::cos(glm::radians(s.max_slope))));
-  gl_.ProgramUniform1f(p, program_.uniform("fade_band"), static_cast<float>(std::max(1e-3, s.fade * 0.5 * s.box)));
-  gl_.ProgramUniform1f(p, program_.uniform("alpha_threshold"), static_cast<float>(s.alpha_threshold));
-  gl_.ProgramUniform3f(p, program_.uniform("waving"), static_cast<float>(s.sway), static_cast<float>(s.gust), static_cast<float>(s.gust_length));
+  setTerrainUniforms(program_, maps);
+  program_.set("normal_map", unit::kNormalMap)
+      .set("blades", unit::kBlades)
+      .set("variants", static_cast<float>(variants))
+      .set("box", s.box)
+      .set("blade_size", glm::vec2(static_cast<float>(s.width), static_cast<float>(s.height)))
+      .set("height_band", glm::vec2(static_cast<float>(s.min_height.value_or(default_min_height)), static_cast<float>(s.max_height.value_or(default_max_height))))
+      .set("min_normal_y", std::cos(glm::radians(s.max_slope)))
+      .set("fade_band", std::max(1e-3, s.fade * 0.5 * s.box))
+      .set("alpha_threshold", s.alpha_threshold)
+      .set("waving", glm::vec3(static_cast<float>(s.sway), static_cast<float>(s.gust), static_cast<float>(s.gust_length)));
   context.check("grass set-up");
 }
 
-GrassPass::~GrassPass() { gl_.DeleteTextures(1, &blades_); }
-
-void GrassPass::draw(const PassView& view) {
-  const GLuint p = program_.id();
-  gl_.UseProgram(p);
-  const glm::mat4 vp = view.viewProjection();
-  gl_.ProgramUniformMatrix4fv(p, program_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
-  setLightUniforms(gl_, program_, view.sun, view.eye);
+void GrassPass::draw(const PassView& view, const gl::Framebuffer& target) {
+  target.bind();
+  gl_.UseProgram(program_.id());
+  program_.set("view_projection", view.viewProjection());
+  setLightUniforms(program_, view.sun, view.eye);
   const glm::dvec2 c = grassBoxCenter(view.placement_eye, view.forward, settings_.box);
-  gl_.ProgramUniform2f(p, program_.uniform("box_center"), static_cast<float>(c.x), static_cast<float>(c.y));
   const glm::dvec2 f = (c - glm::dvec2(view.placement_eye.x, view.placement_eye.z)) / (0.5 * settings_.box);
-  gl_.ProgramUniform2f(p, program_.uniform("box_forward"), static_cast<float>(f.x), static_cast<float>(f.y));
-  gl_.ProgramUniform2f(p, program_.uniform("wind_direction"), static_cast<float>(view.wind.direction.x), static_cast<float>(view.wind.direction.y));
+  program_.set("box_center", glm::vec2(c)).set("box_forward", glm::vec2(f)).set("wind_direction", glm::vec2(view.wind.direction));
   // The time as the two phases it drives, in cycles (computed in double: no float drift over long
   // sequences): the sway's cosine and the gust fronts' travel.
   const double wave = view.seconds * settings_.frequency, gust = view.seconds * settings_.gust_speed / settings_.gust_length;
-  gl_.ProgramUniform2f(p, program_.uniform("phases"), static_cast<float>(wave - std::floor(wave)), static_cast<float>(gust - std::floor(gust)));
-  gl_.BindTextureUnit(0, maps_.normals);
-  gl_.BindTextureUnit(6, maps_.heights);
-  gl_.BindTextureUnit(7, blades_);
+  program_.set("phases", glm::vec2(static_cast<float>(wave - std::floor(wave)), static_cast<float>(gust - std::floor(gust))));
+  gl_.BindTextureUnit(unit::kNormalMap, maps_.normals);
+  gl_.BindTextureUnit(unit::kHeightmap, maps_.heights);
+  gl_.BindTextureUnit(unit::kBlades, blades_.id());
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_TRUE);
   star_.drawInstanced(count_);

@@ -1,6 +1,7 @@
 #include "dusk/sequence/animation.h"
 
 #include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <ctime>
@@ -157,6 +158,14 @@ WindState windAt(const WindParams& p, double time) {
   w.offset = glm::dvec2(0.0);
   for (int i = 0; i < steps; ++i) w.offset += p.speed * dt * directionOf(angleAt(p, (i + 0.5) * dt, angles));
   return w;
+}
+
+glm::dmat4 viewMatrix(const CameraPose& pose) {
+  return glm::inverse(glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.orientation));
+}
+
+glm::dmat4 projectionMatrix(const CameraPose& pose, double aspect) {
+  return glm::perspective(glm::radians(pose.fov_deg), aspect, kNearPlane, kFarPlane);
 }
 
 }  // namespace dusk::sequence

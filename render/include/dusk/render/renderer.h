@@ -1,11 +1,9 @@
-// The frame renderer: the sky dome (baked gradient, stars, sun, clouds on a plane moved by the
-// wind model) and the terrain (baked heightmap
-// as a grid, normal map, material layers) for one time of day and camera pose, into a float
-// framebuffer read back as scene-linear RGBA plus Z (distance along the view axis, metres).
-//
-// With grass (dusk/scene/grass.h) and water (dusk/scene/water.h: a reflection pass first),
-// exact motion blur and depth of field over the samples (render/sequence/samples.h), motion
-// vectors, and the post stack (dusk/post/stack.h) after accumulation.
+// The frame renderer: a frame of the sequence as an ordered list of passes (dusk/scene/pass.h)
+// assembled from the settings: reflection (with water), sky, terrain, grass, water, motion
+// vectors; run for each of the frame's samples (exact motion blur and depth of field,
+// dusk/sequence/samples.h), accumulated in a float target, then the post stack
+// (dusk/post/stack.h) and the display preview; read back as scene-linear RGBA plus Z (distance
+// along the view axis, metres).
 #pragma once
 
 #include <filesystem>
@@ -20,6 +18,7 @@
 #include "dusk/image.h"
 #include "dusk/gl/context.h"
 #include "dusk/scene/pass.h"
+#include "dusk/sequence/samples.h"
 #include "dusk/render/settings.h"
 
 namespace dusk::render {
@@ -64,18 +63,20 @@ class Renderer {
   bool displaysOnGpu() const;
   // The timing of the last render().
   const gl::FrameTiming& timing() const { return timing_; }
+  // The sample's passes in order: name, and what each reads and writes.
+  std::vector<std::pair<std::string, std::string>> passes() const;
 
  private:
   struct Gpu;
+  // What sample `sample` (at `fs` of the frame's schedule) of frame `frame` sees.
+  scene::PassView sampleView(int frame, int sample, const sequence::FrameSample& fs) const;
+  // Runs the passes for one sample, accumulates it; the pinhole sample's depth into `depth`.
+  void renderSample(const scene::PassView& view, int samples, std::vector<float>& depth);
+  std::map<std::string, ImageAttribute> frameAttributes(int frame, int samples) const;
   gl::GlContext& context_;
   const RenderSettings& settings_;
   std::unique_ptr<Gpu> gpu_;
   gl::FrameTiming timing_;
 };
-
-// The gradient's u for a sun elevation, piecewise linear: 0 at 30° and above, 0.3 (the end of
-// full day in the default gradient) at 10°, 0.5 (sunset) at the horizon, 0.7 (full night colours)
-// at -10°, 1 at -18° (astronomical night) and below.
-double gradientU(double elevation_deg);
 
 }  // namespace dusk::render

@@ -36,36 +36,16 @@
 #include "dusk/post/stack.h"
 #include "dusk/sequence/animation.h"
 #include "dusk/scene/grass.h"
+#include "dusk/scene/sky.h"
+#include "dusk/scene/terrain.h"
 #include "dusk/scene/water.h"
 #include "dusk/sequence/samples.h"
 #include "dusk/light/sun.h"
 
 namespace dusk::render {
 
-// The renderer's depth range (metres): nothing nearer than kNearPlane is drawn (or can be in focus).
-inline constexpr double kNearPlane = 0.5, kFarPlane = 20000.0;
-
-// terrain: the baked heightmap through the LOD, lit with its normal map and material layers.
-struct TerrainSettings {
-  std::string heightmap = "island", normal_map = "island_normals", materials = "materials";  // assets
-  int stride = 2;             // heightmap texels per quad at the finest LOD level
-  int grid = 32;              // quads per LOD patch side
-  double lod_distance = 300;  // metres: range of the finest level (each level doubles it)
-  double material_scale = 24;  // metres per material tile
-  bool blinn = false;  // specular: blinn (half vector) instead of phong (reflection vector)
-};
-
-// sky: the dome, its gradient and stars, and the clouds (optional): a cloud_volume asset mapped on
-// a plane `cloud_height` metres up, one volume tile per `cloud_scale` metres, z = time (one volume
-// depth per `cloud_period` seconds), moved by the report's wind model (seeded by the scene seed).
-struct SkySettings {
-  std::string dome = "sky_dome", gradient = "sky", stars = "stars";  // assets
-  double intensity = 1.0;
-  double star_exposure = 300;
-  std::string clouds;  // cloud_volume asset; empty: no clouds
-  double cloud_height = 1500, cloud_scale = 6000, cloud_cover = 0.45, cloud_softness = 0.25, cloud_period = 3600;
-  sequence::WindParams wind;  // the clouds' drift, the grass's waving and the water's scrolling
-};
+using sequence::kFarPlane;
+using sequence::kNearPlane;
 
 // time: local solar hours (start, end) or a UTC timeline (utc_start, utc_end, step).
 struct TimeSettings {
@@ -98,8 +78,8 @@ struct RenderSettings {
   std::string view = "ACES 1.0 - SDR Video";
   double exposure = 0;  // stops, previews only
   light::SunSettings sun;
-  TerrainSettings terrain;
-  SkySettings sky;
+  scene::TerrainSettings terrain;
+  scene::SkySettings sky;
   scene::GrassSettings grass;  // grass.texture empty: none
   scene::WaterSettings water;  // water.normals empty: none
   std::vector<Keyframe> keyframes;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dusk/gl/context.h"
+#include "dusk/gl/object.h"
 
 namespace dusk::gl {
 
@@ -13,14 +14,12 @@ class Framebuffer {
  public:
   // color_format: GL_RGBA16F, GL_RGBA32F or GL_RGBA8 (display-encoded previews).
   Framebuffer(const GlContext& context, int width, int height, GLenum color_format = GL_RGBA16F, bool depth = true);
-  ~Framebuffer();
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
+  Framebuffer(Framebuffer&&) noexcept = default;
   void bind() const;  // binds it and sets the viewport
   int width() const { return width_; }
   int height() const { return height_; }
-  GLuint colorTexture() const { return color_; }
-  GLuint depthTexture() const { return depth_; }  // 0 without depth
+  GLuint colorTexture() const { return color_.id(); }
+  GLuint depthTexture() const { return depth_.id(); }  // 0 without depth
   // RGBA floats (any colour format: RGBA8 as 0..1).
   std::vector<float> readColor() const;
   // RGBA bytes (for RGBA8 targets).
@@ -28,9 +27,10 @@ class Framebuffer {
   std::vector<float> readDepth() const;
 
  private:
-  const GlApi& gl_;
+  const GlApi* gl_;
   int width_, height_;
-  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  Texture color_, depth_;
+  FramebufferObject fbo_;
 };
 
 }  // namespace dusk::gl

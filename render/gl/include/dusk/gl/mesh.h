@@ -7,15 +7,13 @@
 #include <vector>
 
 #include "dusk/gl/gl_api.h"
+#include "dusk/gl/object.h"
 
 namespace dusk::gl {
 
 class GpuMesh {
  public:
   GpuMesh() = default;
-  ~GpuMesh();
-  GpuMesh(const GpuMesh&) = delete;
-  GpuMesh& operator=(const GpuMesh&) = delete;
   void upload(const GlApi& gl, const float* data, size_t floats, int components, const std::vector<uint32_t>& indices);
   // Per-instance data: `vec4s_per_instance` vec4 attributes at locations 1, 2, ..., one set per
   // instance (`data` holds instances x vec4s_per_instance x 4 floats).
@@ -26,7 +24,8 @@ class GpuMesh {
 
  private:
   const GlApi* gl_ = nullptr;
-  GLuint vao_ = 0, vertices_ = 0, indices_ = 0, instance_buffer_ = 0;
+  VertexArray vao_;
+  Buffer vertices_, indices_, instance_buffer_;
   GLsizei count_ = 0, instance_count_ = 0;
 };
 

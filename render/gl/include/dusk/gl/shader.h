@@ -13,7 +13,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "dusk/gl/context.h"
+#include "dusk/gl/object.h"
 
 namespace dusk::gl {
 
@@ -37,15 +40,22 @@ class Program {
   // Compiles and links a vertex and a fragment shader (names under shaders/).
   Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
           const std::optional<std::filesystem::path>& shader_dir = {}, const GeneratedSources& generated = {});
-  ~Program();
-  Program(const Program&) = delete;
-  Program& operator=(const Program&) = delete;
-  GLuint id() const { return id_; }
+  Program(Program&&) noexcept = default;
+  GLuint id() const { return program_.id(); }
   GLint uniform(const char* name) const;
+  // Sets a uniform by name (one the program does not use is ignored, as GL does): doubles are
+  // given as floats, samplers as their texture unit (int).
+  const Program& set(const char* name, int value) const;
+  const Program& set(const char* name, float value) const;
+  const Program& set(const char* name, double value) const { return set(name, static_cast<float>(value)); }
+  const Program& set(const char* name, const glm::vec2& value) const;
+  const Program& set(const char* name, const glm::vec3& value) const;
+  const Program& set(const char* name, const glm::vec4& value) const;
+  const Program& set(const char* name, const glm::mat4& value) const;
 
  private:
   const GlApi& gl_;
-  GLuint id_ = 0;
+  ProgramObject program_;
 };
 
 }  // namespace dusk::gl

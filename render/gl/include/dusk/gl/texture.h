@@ -6,6 +6,7 @@
 
 #include "dusk/image.h"
 #include "dusk/gl/gl_api.h"
+#include "dusk/gl/object.h"
 
 namespace dusk::gl {
 
@@ -14,10 +15,10 @@ std::vector<float> rgbaOf(const Image& img, const std::vector<std::string>& name
 
 // A linear-filtered 2D texture of the image's `channels` in `format`; with `mipmaps`, a full mip
 // chain and trilinear filtering.
-GLuint texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v,
+Texture texture2D(const GlApi& gl, const Image& img, const std::vector<std::string>& channels, GLenum format, GLenum wrap_u, GLenum wrap_v,
                  bool mipmaps = false);
 
 // A 2D array texture of same-sized layers (each layer's `channels`), mipmapped, repeating.
-GLuint textureArray(const GlApi& gl, const std::vector<const Image*>& layers, const std::vector<std::string>& channels, GLenum format);
+Texture textureArray(const GlApi& gl, const std::vector<const Image*>& layers, const std::vector<std::string>& channels, GLenum format);
 
 }  // namespace dusk::gl

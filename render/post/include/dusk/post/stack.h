@@ -32,6 +32,7 @@
 
 #include "dusk/gl/context.h"
 #include "dusk/gl/framebuffer.h"
+#include "dusk/gl/fullscreen.h"
 #include "dusk/gl/shader.h"
 #include "dusk/schema.h"
 #include "dusk/gl/pass_clock.h"
@@ -73,7 +74,7 @@ class PostStack {
   std::vector<std::vector<std::unique_ptr<Pass>>> passes_;  // per effect
   std::unique_ptr<gl::Framebuffer> targets_[3], final_, luminance_;
   std::unique_ptr<gl::Program> luminance_program_;
-  GLuint vao_ = 0;
+  gl::FullScreen full_screen_;
   bool have_final_ = false;
   std::optional<double> adapted_log_luminance_;
 };

@@ -27,9 +27,9 @@
 
 #include <glm/glm.hpp>
 
-#include "dusk/image.h"
 #include "dusk/gl/context.h"
 #include "dusk/gl/mesh.h"
+#include "dusk/gl/object.h"
 #include "dusk/gl/shader.h"
 #include "dusk/scene/pass.h"
 
@@ -73,13 +73,16 @@ struct GrassObject {
 // `count` objects from the seed (SplitMix64; the same on every machine).
 std::vector<GrassObject> grassObjects(uint64_t seed, int count, double box, int variants, double height_variation, double color_variation);
 
-class GrassPass {
+class GrassPass final : public Pass {
  public:
-  // texture: the grass_blades image (premultiplied RGBA, variants side by side, tips at the top).
-  GrassPass(const gl::GlContext& context, const GrassSettings& settings, uint64_t seed, const Image& texture, const TerrainMaps& maps,
-            double default_min_height, double default_max_height, const std::optional<std::filesystem::path>& shader_dir);
-  ~GrassPass();
-  void draw(const PassView& view);
+  // blades: the grass_blades EXR (premultiplied RGBA, variants side by side, tips at the top);
+  // objects collapse outside min_height..max_height unless the settings give the band.
+  GrassPass(const gl::GlContext& context, const GrassSettings& settings, uint64_t seed, const std::filesystem::path& blades,
+            const TerrainMaps& maps, double default_min_height, double default_max_height, const std::optional<std::filesystem::path>& shader_dir);
+  const char* name() const override { return "grass"; }
+  std::string reads() const override { return "grass blades, the terrain's heights and normals; the sample's view, sun, wind and time"; }
+  std::string writes() const override { return "the target's colour and depth"; }
+  void draw(const PassView& view, const gl::Framebuffer& target) override;
   int objects() const { return count_; }
 
  private:
@@ -88,7 +91,7 @@ class GrassPass {
   const TerrainMaps& maps_;
   gl::Program program_;
   gl::GpuMesh star_;
-  GLuint blades_ = 0;
+  gl::Texture blades_;
   int count_ = 0;
 };
 

@@ -17,9 +17,10 @@
 
 #include <glm/glm.hpp>
 
-#include "dusk/image.h"
 #include "dusk/gl/context.h"
 #include "dusk/gl/framebuffer.h"
+#include "dusk/gl/fullscreen.h"
+#include "dusk/gl/object.h"
 #include "dusk/gl/shader.h"
 #include "dusk/scene/pass.h"
 
@@ -43,24 +44,28 @@ struct WaterSettings {
 // The view mirrored about the plane y = level (a reflection: its handedness flips).
 glm::dmat4 mirroredView(const glm::dmat4& view, double level);
 
-class WaterPass {
+class WaterPass final : public Pass {
  public:
-  // normal_frames: the water_normals frames (RGB signed normals, tangent space).
-  WaterPass(const gl::GlContext& context, const WaterSettings& settings, const std::vector<const Image*>& normal_frames, const TerrainMaps& maps,
+  // normals: the water_normals EXR (one part per frame: RGB signed normals, tangent space).
+  WaterPass(const gl::GlContext& context, const WaterSettings& settings, const std::filesystem::path& normals, const TerrainMaps& maps,
             int width, int height, const std::optional<std::filesystem::path>& shader_dir);
-  ~WaterPass();
-  // The target the caller renders the mirrored scene into before draw().
-  gl::Framebuffer& reflection() { return *reflection_; }
-  // Draws the water over the bound framebuffer (depth-tested against the terrain there).
-  void draw(const PassView& view);
+  const char* name() const override { return "water"; }
+  std::string reads() const override { return "water normals, the reflection, the terrain's heights, the target's depth; the sample's view, sun, wind and time"; }
+  std::string writes() const override { return "the target's colour (blended) and depth"; }
+  // The water over the target, depth-tested against the terrain there.
+  void draw(const PassView& view, const gl::Framebuffer& target) override;
+  // Where the reflection pass (reflection.h) renders the mirrored scene before draw().
+  const gl::Framebuffer& reflection() const { return reflection_; }
+  double level() const { return settings_.level; }
 
  private:
   const gl::GlApi& gl_;
   const WaterSettings& settings_;
   const TerrainMaps& maps_;
   gl::Program program_;
-  std::unique_ptr<gl::Framebuffer> reflection_;
-  GLuint normals_ = 0, vao_ = 0;
+  gl::Framebuffer reflection_;
+  gl::FullScreen full_screen_;
+  gl::Texture normals_;
   int frames_ = 1;
 };
 

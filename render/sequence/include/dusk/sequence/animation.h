@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -82,6 +83,13 @@ class CameraPath {
  private:
   std::vector<CameraKey> keys_;
 };
+
+// The renderer's depth range (metres): nothing nearer than kNearPlane is drawn (or can be in focus).
+inline constexpr double kNearPlane = 0.5, kFarPlane = 20000.0;
+// A pose's view matrix (world to camera) and its projection (kNearPlane..kFarPlane) for an aspect
+// ratio (width / height).
+glm::dmat4 viewMatrix(const CameraPose& pose);
+glm::dmat4 projectionMatrix(const CameraPose& pose, double aspect);
 
 // The orientation of a camera at `eye` looking at `target` with +Y up.
 glm::dquat lookAt(const glm::dvec3& eye, const glm::dvec3& target);
