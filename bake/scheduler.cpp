@@ -8,9 +8,13 @@
 #include <map>
 #include <thread>
 
+#include "dusk/atomic_file.h"
 #include "dusk/error.h"
+#include "dusk/version.h"
 
 namespace dusk::bake {
+
+namespace fs = std::filesystem;
 
 store::StoreEntry fetchAsset(const store::AssetStore& store, const gen::Generator& generator, const store::Recipe& recipe,
                              const gen::GenerateContext& context, bool force) {
@@ -70,6 +74,39 @@ std::vector<store::StoreEntry> bakeAll(const store::AssetStore& store, const Bak
     if (e) std::rethrow_exception(e);
   }
   return entries;
+}
+
+nlohmann::json exportAssets(const fs::path& dir, const std::string& scene_name,
+                            const std::vector<const AssetRequest*>& assets, const std::vector<store::StoreEntry>& entries) {
+  std::map<std::string, int> uses;
+  std::vector<std::string> bases;
+  for (size_t i = 0; i < assets.size(); ++i) {
+    bases.push_back(assets[i]->generator->exportName(entries[i].recipe.params));
+    ++uses[bases.back()];
+  }
+  nlohmann::json index = {{"dusk_version", kVersion}, {"scene", scene_name}, {"assets", nlohmann::json::array()}};
+  for (size_t i = 0; i < assets.size(); ++i) {
+    // Two assets with the same readable name (same generator and size, other parameters) keep
+    // their asset name as a suffix.
+    std::string base = uses[bases[i]] > 1 ? fmt::format("{}_{}", bases[i], assets[i]->name) : bases[i];
+    nlohmann::json files = nlohmann::json::array();
+    for (const store::StoredFile& f : entries[i].files) {
+      std::string name = fmt::format("{}.{}", base, f.extension);
+      AtomicFile out(dir / name);
+      std::error_code ec;
+      fs::copy_file(f.path, out.tempPath(), fs::copy_options::overwrite_existing, ec);
+      if (ec) throw runtimeError(fmt::format("cannot export {} to {}: {}", f.path.string(), (dir / name).string(), ec.message()));
+      out.commit();
+      files.push_back({{"path", name}, {"bytes", f.bytes}, {"xxh3_128", f.hash}});
+    }
+    index["assets"].push_back({{"asset", assets[i]->name},
+                               {"generator", entries[i].recipe.generator},
+                               {"key", entries[i].key},
+                               {"recipe", entries[i].recipe.toJson()},
+                               {"files", files}});
+  }
+  writeFileAtomic(dir / "index.json", index.dump(2) + "\n");
+  return index;
 }
 
 }  // namespace dusk::bake

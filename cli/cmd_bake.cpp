@@ -2,20 +2,11 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <exception>
-#include <filesystem>
-#include <map>
-#include <thread>
 
-#include "dusk/atomic_file.h"
-#include "dusk/error.h"
-#include "dusk/progress.h"
-#include "dusk/version.h"
-#include "dusk/bake/scene.h"
-#include "dusk/store/store.h"
 #include "commands.h"
+#include "dusk/bake/scheduler.h"
+#include "dusk/progress.h"
 
 namespace dusk::cli {
 
@@ -64,39 +55,6 @@ void printTable(const std::vector<const AssetRequest*>& assets, const std::vecto
   }
 }
 
-nlohmann::json exportAssets(const fs::path& dir, const std::string& scene_name,
-                            const std::vector<const AssetRequest*>& assets, const std::vector<store::StoreEntry>& entries) {
-  std::map<std::string, int> uses;
-  std::vector<std::string> bases;
-  for (size_t i = 0; i < assets.size(); ++i) {
-    bases.push_back(assets[i]->generator->exportName(entries[i].recipe.params));
-    ++uses[bases.back()];
-  }
-  nlohmann::json index = {{"dusk_version", kVersion}, {"scene", scene_name}, {"assets", nlohmann::json::array()}};
-  for (size_t i = 0; i < assets.size(); ++i) {
-    // Two assets with the same readable name (same generator and size, other parameters) keep
-    // their asset name as a suffix.
-    std::string base = uses[bases[i]] > 1 ? fmt::format("{}_{}", bases[i], assets[i]->name) : bases[i];
-    nlohmann::json files = nlohmann::json::array();
-    for (const store::StoredFile& f : entries[i].files) {
-      std::string name = fmt::format("{}.{}", base, f.extension);
-      AtomicFile out(dir / name);
-      std::error_code ec;
-      fs::copy_file(f.path, out.tempPath(), fs::copy_options::overwrite_existing, ec);
-      if (ec) throw runtimeError(fmt::format("cannot export {} to {}: {}", f.path.string(), (dir / name).string(), ec.message()));
-      out.commit();
-      files.push_back({{"path", name}, {"bytes", f.bytes}, {"xxh3_128", f.hash}});
-    }
-    index["assets"].push_back({{"asset", assets[i]->name},
-                               {"generator", entries[i].recipe.generator},
-                               {"key", entries[i].key},
-                               {"recipe", entries[i].recipe.toJson()},
-                               {"files", files}});
-  }
-  writeFileAtomic(dir / "index.json", index.dump(2) + "\n");
-  return index;
-}
-
 }  // namespace
 
 int runBake(const GlobalOptions& global, const BakeOptions& options) {
@@ -115,7 +73,7 @@ int runBake(const GlobalOptions& global, const BakeOptions& options) {
     entries = bake::bakeAll(store, scene, order, options.force, jobs, progress);
   }
   nlohmann::json index;
-  if (options.export_dir) index = exportAssets(*options.export_dir, scene.name, assets, entries);
+  if (options.export_dir) index = bake::exportAssets(*options.export_dir, scene.name, assets, entries);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (global.json) {

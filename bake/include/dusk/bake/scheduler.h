@@ -21,4 +21,10 @@ store::StoreEntry fetchAsset(const store::AssetStore& store, const gen::Generato
 std::vector<store::StoreEntry> bakeAll(const store::AssetStore& store, const BakeScene& scene, const std::vector<size_t>& order, bool force,
                                        int jobs, Progress& progress);
 
+// Copies the baked assets to `dir` under readable names (icosphere_l5.glb, ...; two assets with
+// the same readable name keep their asset name as a suffix), each atomically, and writes
+// index.json there: asset, generator, key, recipe and the files with their hashes. Returns the index.
+nlohmann::json exportAssets(const std::filesystem::path& dir, const std::string& scene_name, const std::vector<const AssetRequest*>& assets,
+                            const std::vector<store::StoreEntry>& entries);
+
 }  // namespace dusk::bake
