@@ -1,3 +1,6 @@
+// NREL's Solar Position Algorithm; see spa.h. I. Reda, A. Andreas, "Solar Position Algorithm for
+// Solar Radiation Applications", NREL/TP-560-34302 (2004, revised 2008); ΔT: F. Espenak, J. Meeus,
+// "Five Millennium Canon of Solar Eclipses" (NASA/TP-2006-214141), polynomial expressions.
 #include "dusk/astro/spa.h"
 
 #include <array>

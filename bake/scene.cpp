@@ -149,6 +149,8 @@ that it is up to date). `dusk schema --json` prints the same as a JSON Schema.
 
 A scene is one YAML file (YAML 1.2; anchors, aliases and the `<<` merge key work). With no file,
 `dusk bake` and `dusk render` use the built-in default scene, [configs/island.yaml](../configs/island.yaml).
+"The report" below is the techniques' source: Hoedt and Christoffersen, "Rendering natural looking
+outdoor environments", Aarhus University, 2010.
 
 The reader is strict, so that a typo never silently becomes a default:
 

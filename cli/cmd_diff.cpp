@@ -11,15 +11,15 @@
 #include <regex>
 #include <set>
 
+#include "commands.h"
 #include "dusk/atomic_file.h"
 #include "dusk/diff/compare.h"
-#include "dusk/error.h"
 #include "dusk/diff/flip.h"
+#include "dusk/error.h"
 #include "dusk/frames.h"
-#include "dusk/parallel.h"
 #include "dusk/io/exr_io.h"
 #include "dusk/io/image_io.h"
-#include "commands.h"
+#include "dusk/parallel.h"
 
 namespace dusk::cli {
 

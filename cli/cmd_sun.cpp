@@ -13,9 +13,9 @@
 #include <string_view>
 #include <regex>
 
+#include "commands.h"
 #include "dusk/astro/spa.h"
 #include "dusk/error.h"
-#include "commands.h"
 
 namespace dusk::cli {
 

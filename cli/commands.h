@@ -4,10 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dusk/diff/compare.h"
-#include "dusk/progress.h"
 #include "dusk/bake/scene.h"
 #include "dusk/bake/scheduler.h"
+#include "dusk/diff/compare.h"
+#include "dusk/progress.h"
 #include "dusk/store/store.h"
 
 #include <filesystem>

@@ -9,11 +9,11 @@
 #include <optional>
 #include <thread>
 
+#include "commands.h"
 #include "dusk/config.h"
 #include "dusk/error.h"
 #include "dusk/log.h"
 #include "dusk/version.h"
-#include "commands.h"
 
 namespace dusk::cli {
 

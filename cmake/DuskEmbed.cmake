@@ -1,6 +1,7 @@
-# dusk_embed_files(TARGET <target> NAMESPACE <ns> FILES <name>=<path> ...)
-# Compiles each file into the target as `std::string_view <ns>::embeddedFile("<name>")`.
-# Used for configs/island.yaml now and for shaders/ later.
+# dusk_embed_files(TARGET <target> NAME <function> FILES <name>=<path> ...)
+# Compiles the files into the target behind one function, `std::string_view dusk::<function>(key)`
+# (the file's text by its <name>; declare it where it is used). Used for configs/island.yaml
+# (embeddedConfig), the shaders (embeddedShader) and the OpenColorIO config (embeddedOcio).
 function(dusk_embed_files)
   cmake_parse_arguments(ARG "" "TARGET;NAME" "FILES" ${ARGN})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}.cpp)

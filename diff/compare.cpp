@@ -1,3 +1,5 @@
+// Image comparison; see compare.h. The thresholds and figures are OpenImageIO's idiff's
+// (OpenImageIO documentation, "idiff: Image Difference Checker").
 #include "dusk/diff/compare.h"
 
 #include <fmt/format.h>

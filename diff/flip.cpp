@@ -1,3 +1,5 @@
+// ꟻLIP; see flip.h. P. Andersson et al., "FLIP: A Difference Evaluator for Alternating Images"
+// (HPG 2020) and "Visualizing Errors in Rendered High Dynamic Range Images" (Eurographics 2021).
 #include "dusk/diff/flip.h"
 
 #include <algorithm>

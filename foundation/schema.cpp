@@ -122,7 +122,7 @@ std::string defaultText(const FieldSpec& f) {
   if (!f.default_doc.empty()) return f.default_doc;
   if (f.type == FieldType::kGroup || f.type == FieldType::kList) return "-";
   if (f.fallback.is_null()) return f.optional ? "none" : "required";
-  return "`" + valueText(f.fallback) + "`";
+  return fmt::format("`{}`", valueText(f.fallback));
 }
 
 std::string markdownRows(const std::vector<FieldSpec>& fields, const std::string& prefix) {

@@ -1,4 +1,5 @@
 // The render section's schema and reader. See settings.h; every key is declared here once.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/render/settings.h"
 
 #include <fmt/format.h>

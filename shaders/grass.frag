@@ -2,6 +2,7 @@
 // Grass: the blade texture with alpha testing (the report discards below 0.6: mipmapped alpha
 // stays opaque enough), lit like the terrain under it (its normal), plus light through the blades
 // when the sun is behind them.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 in vec3 world;
 in vec2 uv;
 in vec3 normal;

@@ -1,6 +1,7 @@
 #version 450 core
 // Grass objects (render/scene/grass.h): one instance per star object, wrapped into the box around
 // the camera, stood on the terrain mesh, collapsed off the grass band, waved by the wind.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "common/terrain.glsl"
 layout(location = 0) in vec4 corner;  // x, v (0 root .. 1 tip), z, u: a quad corner of the star
 layout(location = 1) in vec4 place;   // base x, base z (metres, in [0, box)), turn (radians), border threshold

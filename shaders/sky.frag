@@ -1,6 +1,7 @@
 #version 450 core
 // The atmosphere: the baked sky gradient (u = time of day, v = zenith to horizon, premultiplied
 // alpha that opens at night), the star map behind it, and the sun's disc and glow.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "common/sky.glsl"
 in vec3 direction;
 uniform sampler2D gradient;

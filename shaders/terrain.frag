@@ -4,6 +4,7 @@
 // slopes, each layer's detail normals bump-mapped with the tangent frame computed here (the
 // report's listing 2.2), and ambient + Lambert diffuse + Phong (or Blinn-Phong) specular from
 // the sun.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "common/color.glsl"
 #include "common/terrain.glsl"
 in vec3 world;

@@ -1,14 +1,17 @@
-// Tileable cloud noise volumes. See cloud_volume.h.
+// Tileable cloud noise volumes. See cloud_volume.h. Nubis: A. Schneider, "The real-time volumetric
+// cloudscapes of Horizon Zero Dawn" (SIGGRAPH 2015, Advances in Real-Time Rendering); curl noise:
+// R. Bridson et al., "Curl-Noise for Procedural Fluid Flow" (SIGGRAPH 2007).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/gen/cloud_volume.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "dusk/parallel.h"
 #include "dusk/io/exr_io.h"
 #include "dusk/noise/noise.h"
 #include "dusk/noise/random.h"
+#include "dusk/parallel.h"
 
 namespace dusk::gen {
 

@@ -1,5 +1,6 @@
 // Geodesic spheres by subdivision of an icosahedron. See icosphere.h.
 // References: the report in shared/seed (4.2.1); H. Kenner, "Geodesic Math and How to Use It", 1976.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/gen/icosphere.h"
 
 #include <fmt/format.h>

@@ -1,4 +1,5 @@
 // Terrain material layers, grass blades and water normals. See materials.h.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/gen/materials.h"
 
 #include <fmt/format.h>
@@ -6,10 +7,10 @@
 #include <cmath>
 
 #include "dusk/hash.h"
-#include "dusk/parallel.h"
 #include "dusk/io/exr_io.h"
 #include "dusk/noise/noise.h"
 #include "dusk/noise/random.h"
+#include "dusk/parallel.h"
 
 namespace dusk::gen {
 

@@ -1,12 +1,13 @@
-// Normal maps from heightmaps. See normal_map.h.
+// Normal maps from heightmaps. See normal_map.h. Scharr's kernel: H. Scharr, "Optimal Operators in
+// Digital Image Processing" (PhD thesis, Heidelberg, 2000).
 #include "dusk/gen/normal_map.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "dusk/parallel.h"
 #include "dusk/io/exr_io.h"
+#include "dusk/parallel.h"
 
 namespace dusk::gen {
 

@@ -1,4 +1,5 @@
 // The sky colour gradient. See sky_gradient.h.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/gen/sky_gradient.h"
 
 #include <fmt/format.h>

@@ -1,4 +1,5 @@
 // Star textures. See star_field.h.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/gen/star_field.h"
 
 #include <fmt/format.h>

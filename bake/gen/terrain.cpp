@@ -1,4 +1,6 @@
-// Terrain: island heightmaps, imported heightmaps and terrain meshes. See terrain.h.
+// Terrain: island heightmaps, imported heightmaps and terrain meshes. See terrain.h. Thermal erosion:
+// F. K. Musgrave, C. E. Kolb, R. S. Mace, "The synthesis and rendering of eroded fractal terrains"
+// (SIGGRAPH 1989).
 #include "dusk/gen/terrain.h"
 
 #include <fmt/format.h>
@@ -9,7 +11,6 @@
 #include "dusk/atomic_file.h"
 #include "dusk/error.h"
 #include "dusk/hash.h"
-#include "dusk/parallel.h"
 #include "dusk/io/draco_io.h"
 #include "dusk/io/exr_io.h"
 #include "dusk/io/gltf.h"
@@ -17,6 +18,7 @@
 #include "dusk/io/image_io.h"
 #include "dusk/noise/noise.h"
 #include "dusk/noise/random.h"
+#include "dusk/parallel.h"
 
 namespace dusk::gen {
 

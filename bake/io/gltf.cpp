@@ -1,3 +1,5 @@
+// glTF 2.0 binary (.glb) files; see gltf.h. The Khronos glTF 2.0 specification and its
+// KHR_draco_mesh_compression extension.
 #include "dusk/io/gltf.h"
 
 #include <fmt/format.h>

@@ -1,3 +1,5 @@
+// Lattice and cellular noise; see noise.h. K. Perlin, "Improving Noise" (SIGGRAPH 2002); S. Worley,
+// "A Cellular Texture Basis Function" (SIGGRAPH 1996).
 #include "dusk/noise/noise.h"
 
 #include <immintrin.h>

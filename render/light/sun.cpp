@@ -1,3 +1,5 @@
+// The sun's position and light; see sun.h. Air mass: F. Kasten, A. T. Young, "Revised optical air
+// mass tables and approximation formula", Applied Optics 28 (1989).
 #include "dusk/light/sun.h"
 
 #include <algorithm>

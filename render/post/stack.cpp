@@ -1,5 +1,6 @@
 // The post-process stack; see stack.h. Report chapter 6 (PostProcessNode: uniforms bound by
 // name, ping-pong, the final image kept for the next frame).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/post/stack.h"
 
 #include <fmt/format.h>

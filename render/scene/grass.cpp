@@ -8,9 +8,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "dusk/error.h"
-#include "dusk/noise/random.h"
 #include "dusk/gl/texture.h"
 #include "dusk/io/exr_io.h"
+#include "dusk/noise/random.h"
 
 namespace dusk::scene {
 

@@ -1,4 +1,5 @@
 // The sky pass. See sky.h; the shading is shaders/sky.frag.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "dusk/scene/sky.h"
 
 #include <fmt/format.h>

@@ -1,3 +1,6 @@
+// The chunked quadtree terrain LOD; see terrain_lod.h. F. Strugar, "Continuous Distance-Dependent
+// Level of Detail for Rendering Heightmaps" (Journal of Graphics, GPU, and Game Tools 14, 2009), and
+// the report's geomorphing terrain (chapter 2.1).
 #include "dusk/scene/terrain_lod.h"
 
 #include <algorithm>

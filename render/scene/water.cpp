@@ -1,3 +1,5 @@
+// The calm ocean; see water.h. Fresnel: C. Schlick, "An Inexpensive BRDF Model for Physically-based
+// Rendering" (Computer Graphics Forum 13, 1994).
 #include "dusk/scene/water.h"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// Timelines, camera paths and the wind; see animation.h. E. Catmull, R. Rom, "A Class of Local
+// Interpolating Splines" (1974); K. Shoemake, "Animating Rotation with Quaternion Curves" (SIGGRAPH
+// 1985); the wind is the report's (4.2.3).
 #include "dusk/sequence/animation.h"
 
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 // Post depth of field (report 6.2.3): each pixel's blur from how far its depth is from the focus
 // (the depth at the screen's centre, or a fixed distance), sampled with the report's half-circle
 // kernel with squared weights, first along x, then along y.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "post/common.glsl"
 uniform float focus_distance;  // metres; 0: the depth at the centre of the screen
 uniform float radius;          // pixels of blur at full defocus

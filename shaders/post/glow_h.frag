@@ -1,6 +1,7 @@
 #version 450 core
 // Glow, pass 1 of 2 (report 6.2.2, separable): the bright part (above `threshold`) blurred along
 // x with a Gaussian of 2 radius + 1 taps.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "post/common.glsl"
 uniform float radius;
 uniform float threshold;

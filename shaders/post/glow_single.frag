@@ -1,6 +1,7 @@
 #version 450 core
 // Glow in one pass, as the report first wrote it: the same Gaussian over the whole
 // (2 radius + 1)² square, N² lookups a pixel (for comparison with the separable glow).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #include "post/common.glsl"
 uniform float radius;
 uniform float threshold;

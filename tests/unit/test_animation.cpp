@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "dusk/error.h"
-#include "dusk/sequence/animation.h"
 #include "dusk/light/sun.h"
+#include "dusk/sequence/animation.h"
 
 namespace dusk::sequence {
 

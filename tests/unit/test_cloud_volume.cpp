@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "dusk/gen/cloud_volume.h"
-#include "dusk/io/exr_io.h"
 #include "dusk/bake/scene.h"
 #include "dusk/bake/scheduler.h"
+#include "dusk/gen/cloud_volume.h"
+#include "dusk/io/exr_io.h"
 #include "dusk/store/store.h"
 #include "test_support.h"
 

@@ -1,8 +1,8 @@
 // EXR writing, reading and inspection.
 #include <gtest/gtest.h>
 
-#include "dusk/hash.h"
 #include "dusk/error.h"
+#include "dusk/hash.h"
 #include "dusk/io/exr_io.h"
 #include "test_support.h"
 

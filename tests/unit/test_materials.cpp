@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
 #include "dusk/gen/materials.h"
 #include "dusk/gen/sky_gradient.h"
 #include "dusk/io/exr_io.h"
-#include "dusk/bake/scene.h"
-#include "dusk/bake/scheduler.h"
 #include "dusk/store/store.h"
 #include "test_support.h"
 

@@ -1,8 +1,8 @@
 // Canonical recipes and keys: stable across runs and across key order in the YAML.
 #include <gtest/gtest.h>
 
-#include "dusk/hash.h"
 #include "dusk/bake/scene.h"
+#include "dusk/hash.h"
 
 namespace dusk::store {
 

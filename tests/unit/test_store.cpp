@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "dusk/atomic_file.h"
-#include "dusk/hash.h"
 #include "dusk/bake/scene.h"
 #include "dusk/bake/scheduler.h"
+#include "dusk/hash.h"
 #include "dusk/store/store.h"
 #include "test_support.h"
 

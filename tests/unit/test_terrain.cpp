@@ -8,12 +8,12 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "dusk/bake/scene.h"
+#include "dusk/bake/scheduler.h"
 #include "dusk/gen/normal_map.h"
 #include "dusk/gen/terrain.h"
 #include "dusk/io/exr_io.h"
 #include "dusk/io/image_io.h"
-#include "dusk/bake/scene.h"
-#include "dusk/bake/scheduler.h"
 #include "dusk/store/store.h"
 #include "test_support.h"
 

@@ -1,8 +1,11 @@
-// dusk::Error — the one exception type library code throws.
+// dusk::Error — the exception type library code throws for what a user can act on.
 //
 // Every error carries a message a user can act on, the exit code the CLI maps it to, and, when the
-// problem comes from a config file, its location (file:line:column, 1-based) and key path.
-// Only cli/main.cpp catches it; it prints `dusk: error: <what()>` and exits with exitCode().
+// problem comes from a config file, its location (file:line:column, 1-based) and key path. A bug
+// in dusk's own code is a failed DUSK_CHECK (dusk/check.h): an Error with ExitCode::kInternal.
+// cli/main.cpp catches it, prints `dusk: error: <what()>` and exits with exitCode(); library code
+// catches only to add context (the render settings turn the camera path's std::invalid_argument
+// into a config Error at the key).
 #pragma once
 
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Progress reporting on stderr for multi-item jobs (bake now, render later).
+// Progress reporting on stderr for multi-item jobs (the assets of a bake, the frames of a render).
 //
 // kLive redraws one line in place ("[3/7] baked clouds (1.2 s)"), for a terminal; kLines prints one
 // line per finished item, for logs and CI; kOff prints nothing. Mode "auto" picks kLive when stderr

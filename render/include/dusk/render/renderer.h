@@ -15,11 +15,11 @@
 #include <optional>
 #include <string>
 
-#include "dusk/image.h"
 #include "dusk/gl/context.h"
+#include "dusk/image.h"
+#include "dusk/render/settings.h"
 #include "dusk/scene/pass.h"
 #include "dusk/sequence/samples.h"
-#include "dusk/render/settings.h"
 
 namespace dusk::render {
 
@@ -54,9 +54,9 @@ class Renderer {
            const std::optional<std::filesystem::path>& shader_dir = {});
   ~Renderer();
   // Frame i of the sequence: RGBA (A = 1) and Z, with the frame's metadata as attributes. With
-  // `samples` > 1 the colour is the mean of that many renders with sub-pixel jitter (Halton 2, 3
-  // offsets: anti-aliasing now, the sample loop motion blur and depth of field will use),
-  // accumulated in an RGBA32F target; Z comes from the first, unjittered sample.
+  // `samples` > 1 the colour is the mean of that many samples (dusk/sequence/samples.h: times over
+  // the shutter, points on the lens, Halton (2, 3) pixel jitter), accumulated in an RGBA32F
+  // target; Z (and the motion vectors) come from sample 0, the pinhole at the frame's time.
   // on_sample(k) is called before sample k (0-based) is rendered: progress reporting.
   RenderedFrame render(int frame, int samples = 1, const std::function<void(int)>& on_sample = {});
   // Whether render() makes the display previews (OpenColorIO's GPU shader).

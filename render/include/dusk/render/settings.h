@@ -29,18 +29,18 @@
 #include <string>
 #include <vector>
 
+#include "dusk/bake/scene.h"
 #include "dusk/config.h"
 #include "dusk/frames.h"
-#include "dusk/schema.h"
-#include "dusk/bake/scene.h"
+#include "dusk/light/sun.h"
 #include "dusk/post/stack.h"
-#include "dusk/sequence/animation.h"
 #include "dusk/scene/grass.h"
 #include "dusk/scene/sky.h"
 #include "dusk/scene/terrain.h"
 #include "dusk/scene/water.h"
+#include "dusk/schema.h"
+#include "dusk/sequence/animation.h"
 #include "dusk/sequence/samples.h"
-#include "dusk/light/sun.h"
 
 namespace dusk::render {
 

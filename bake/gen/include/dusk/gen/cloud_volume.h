@@ -18,13 +18,14 @@
 // column z % cols, row z / cols (dusk:atlas_grid "cols rows"). Coordinates: x right, y down the
 // image rows, z the slice index; texel centres sample the noise at (i + 0.5) · cells / size.
 // Half floats by default (precision: float for 32-bit); never 8-bit.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "dusk/image.h"
 #include "dusk/gen/registry.h"
+#include "dusk/image.h"
 
 namespace dusk::gen {
 

@@ -19,10 +19,11 @@
 // KHR_draco_mesh_compression by default, or uncompressed).
 // Source: the report in shared/seed, 4.2.1; geodesic frequency notation after Kenner,
 // "Geodesic Math and How to Use It" (1976).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
-#include "dusk/mesh.h"
 #include "dusk/gen/registry.h"
+#include "dusk/mesh.h"
 
 namespace dusk::gen {
 

@@ -17,14 +17,15 @@
 //   and time (z), `frames` time slices as a multi-part EXR ("frame_000", ...), signed xyz
 //   normals (OpenGL convention) from central differences with wrap; frame `frames` would equal
 //   frame 0, so the animation loops.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "dusk/image.h"
 #include "dusk/gen/registry.h"
+#include "dusk/image.h"
 
 namespace dusk::gen {
 

@@ -10,9 +10,9 @@
 // the size by 2x2 averaging of the previous level's normals, renormalized), down to 1x1.
 #pragma once
 
-#include "dusk/image.h"
 #include "dusk/gen/registry.h"
 #include "dusk/gen/terrain.h"
+#include "dusk/image.h"
 
 namespace dusk::gen {
 

@@ -9,12 +9,13 @@
 // colour mix(zenith, horizon, v^`horizon_exponent`). Alpha = 1 - wn·(1 - `night_alpha`): at night
 // the dome becomes transparent so the star texture shows through: sky = RGB + (1 - A) · stars.
 // Linear Rec.709 RGB premultiplied by A (OpenEXR's associated alpha), half floats.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <array>
 
-#include "dusk/image.h"
 #include "dusk/gen/registry.h"
+#include "dusk/image.h"
 
 namespace dusk::gen {
 

@@ -16,10 +16,11 @@
 // Deterministic: positions and shades come from SplitMix64 seeded with the asset seed.
 // Source: the report in shared/seed, 4.2 (sky dome, stars); magnitude counts after Seares (1925),
 // Vega's illuminance from Allen, "Astrophysical Quantities".
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
-#include "dusk/image.h"
 #include "dusk/gen/registry.h"
+#include "dusk/image.h"
 
 namespace dusk::gen {
 

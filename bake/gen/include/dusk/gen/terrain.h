@@ -22,10 +22,10 @@
 #include <filesystem>
 #include <vector>
 
-#include "dusk/image.h"
-#include "dusk/mesh.h"
 #include "dusk/gen/registry.h"
+#include "dusk/image.h"
 #include "dusk/io/heightmap.h"
+#include "dusk/mesh.h"
 
 namespace dusk::gen {
 

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "dusk/mesh.h"
 #include "dusk/io/draco_io.h"
+#include "dusk/mesh.h"
 
 namespace dusk::io {
 

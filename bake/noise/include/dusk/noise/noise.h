@@ -14,6 +14,7 @@
 //  - fbm(): fractional Brownian motion over octaves with an integer lacunarity (so that every
 //    octave's period is an integer multiple and the sum still tiles) and a gain.
 // Coordinates are in lattice cells; a texture of N texels with P cells samples x = (i + 0.5) P / N.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <algorithm>

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "dusk/image.h"
 #include "dusk/gl/gl_api.h"
 #include "dusk/gl/object.h"
+#include "dusk/image.h"
 
 namespace dusk::gl {
 

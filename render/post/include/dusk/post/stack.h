@@ -21,6 +21,7 @@
 //   underwater      wobble, tint and distance fog
 // Frame-dependent effects need the previous frame: a sequence using them renders in order in one
 // run (dusk render says so); a frame range restarts them at its first frame.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <filesystem>
@@ -33,9 +34,9 @@
 #include "dusk/gl/context.h"
 #include "dusk/gl/framebuffer.h"
 #include "dusk/gl/fullscreen.h"
+#include "dusk/gl/pass_clock.h"
 #include "dusk/gl/shader.h"
 #include "dusk/schema.h"
-#include "dusk/gl/pass_clock.h"
 
 namespace dusk::post {
 

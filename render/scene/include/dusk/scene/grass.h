@@ -17,6 +17,7 @@
 // Waving: the top vertices move along the wind direction (the clouds' wind model) by
 // sway · (0.35 + 0.65 cos(2π f t + φ)), φ from the object's centre (the report's "local chaos"),
 // plus gusts: bands across the field travelling downwind at gust_speed.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,7 @@
 // into the water's reflection target, the terrain clipped above the plane (gl_ClipDistance). The
 // mirror flips the handedness: nothing the sky or terrain draw is culled by winding. Grass is not
 // reflected.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include "dusk/scene/pass.h"

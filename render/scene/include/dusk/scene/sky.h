@@ -4,6 +4,7 @@
 // up, one volume tile per `cloud_scale` metres, z = time (one volume depth per `cloud_period`
 // seconds), moved by the report's Brownian wind. It clears the target and draws at the far
 // plane, without depth.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <filesystem>

@@ -3,6 +3,7 @@
 // own distance band, lit with the baked normal map and the material layers (sand, grass, rock,
 // snow) blended by height with rock on steep slopes, detail bump mapping, and the sun's ambient,
 // diffuse and Phong (or Blinn-Phong) light. Depth-tested into the target.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <filesystem>

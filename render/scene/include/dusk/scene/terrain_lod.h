@@ -12,6 +12,7 @@
 // 0.7 · range(m) and range(m). A vertex's height is thus the same in a patch and in its
 // children, so a split or merge does not pop, and on a patch border the finer side is fully
 // morphed to its coarser neighbour's mesh (no cracks).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <vector>

@@ -13,6 +13,7 @@
 //    distributed around it (standard deviation `spread` degrees); in between the direction is
 //    interpolated linearly in time. Deterministic from the seed and the time alone. The cloud
 //    texture offset is the integral of speed · direction, summed in fixed steps.
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <cstdint>

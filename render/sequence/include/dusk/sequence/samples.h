@@ -19,6 +19,7 @@
 // tan(hfov / 2), as Blender's sensor fit "horizontal"), aperture radius f / (2 N) for f-stop N.
 // Each lens sample moves the eye across the aperture and shears the frustum so the plane at the
 // focus distance stays put (accumulation-buffer depth of field, Haeberli & Akeley 1990).
+// The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 #pragma once
 
 #include <vector>
