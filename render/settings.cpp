@@ -388,7 +388,7 @@ const Schema<RenderSettings>& renderSchema() {
                     if (map.has("preview")) r.preview = patternAt(map, "preview", map.string("preview"));
                   }))
           .optional()
-          .string("view", &S::view, "the OpenColorIO view of the previews (`ACES 1.0 - SDR Video` or `Un-tone-mapped`)")
+          .string("view", &S::view, "the OpenColorIO view of the previews (configs/ocio/config.ocio: `ACES 1.0 - SDR Video` or `Un-tone-mapped`)")
           .number("exposure", &S::exposure, -20, 20, "stops", "applied to the previews only")
           .optionalGroup("sun", &S::sun, sunSchema(), "the sun: a daily orbit for day timelines, NREL SPA for UTC ones")
           .group("terrain", &S::terrain, terrainSchema(), "the terrain")

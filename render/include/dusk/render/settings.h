@@ -20,8 +20,9 @@
 //       - {frame: 0, position: [-900, 160, 900], look_at: [0, 20, 0], fov: 50}
 //       - {frame: 47, position: [900, 200, 700], look_at: [0, 30, 0], fov: 45}
 //
-// Relative output paths are relative to the current directory. Every asset name must be an asset
-// of the scene's bake section made by the right generator.
+// Every key is declared once, in renderSchema() (settings.cpp): docs/config.md and the JSON Schema
+// (`dusk schema`) list them all. Relative output paths are relative to the current directory;
+// every asset name must be an asset of the scene's bake section made by the right generator.
 #pragma once
 
 #include <filesystem>
@@ -33,6 +34,7 @@
 #include "dusk/config.h"
 #include "dusk/frames.h"
 #include "dusk/light/sun.h"
+#include "dusk/output/preview.h"
 #include "dusk/post/stack.h"
 #include "dusk/scene/grass.h"
 #include "dusk/scene/sky.h"
@@ -75,7 +77,7 @@ struct RenderSettings {
   sequence::Timeline timeline = sequence::Timeline::day(5.5, 21.0, 48);  // from frames and time
   FramePattern output = *parseFramePattern("renders/island.####.exr");
   std::optional<FramePattern> preview;
-  std::string view = "ACES 1.0 - SDR Video";
+  std::string view = output::kDefaultView;
   double exposure = 0;  // stops, previews only
   light::SunSettings sun;
   scene::TerrainSettings terrain;
