@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <map>
 #include <sstream>
 
 namespace dusk {
@@ -18,6 +19,7 @@ struct ConfigMap::State {
   SourceLocation where;
   std::vector<std::pair<std::string, YAML::Node>> entries;
   std::vector<SourceLocation> key_locations;
+  std::map<std::string, size_t, std::less<>> index;  // key -> its entry (lookups and duplicates in log time)
   mutable std::set<std::string, std::less<>> queried;
 };
 
@@ -183,8 +185,10 @@ ConfigMap ConfigMap::make(std::shared_ptr<const ConfigDocument> doc, const YAML:
   auto prefix = [&](const std::string& key) { return state->path.empty() ? key : state->path + "." + key; };
 
   std::vector<YAML::Node> merges;
+  auto& index = state->index;
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const YAML::Node& k = it->first;
+    // A copy (a YAML::Node is a handle): `it->first` lives in a proxy that ends with the expression.
+    const YAML::Node k = it->first;
     SourceLocation key_loc = locationOf(file, k.Mark());
     if (!k.IsScalar()) throw configError(key_loc, state->path, "keys must be plain strings, got " + describe(k));
     std::string key = k.Scalar();
@@ -192,13 +196,11 @@ ConfigMap ConfigMap::make(std::shared_ptr<const ConfigDocument> doc, const YAML:
       merges.push_back(it->second);
       continue;
     }
-    for (size_t i = 0; i < state->entries.size(); ++i) {
-      if (state->entries[i].first == key) {
-        throw configError(key_loc, prefix(key),
-                          fmt::format("duplicate key (first defined at line {}); each key may appear once",
-                                      state->key_locations[i].line));
-      }
+    if (auto seen = index.find(key); seen != index.end()) {
+      throw configError(key_loc, prefix(key),
+                        fmt::format("duplicate key (first defined at line {}); each key may appear once", state->key_locations[seen->second].line));
     }
+    index.emplace(key, state->entries.size());
     state->entries.emplace_back(key, it->second);
     state->key_locations.push_back(key_loc);
   }
@@ -216,9 +218,8 @@ ConfigMap ConfigMap::make(std::shared_ptr<const ConfigDocument> doc, const YAML:
       }
       for (auto it = src.begin(); it != src.end(); ++it) {
         std::string key = it->first.Scalar();
-        bool present = std::any_of(state->entries.begin(), state->entries.end(),
-                                   [&](const auto& e) { return e.first == key; });
-        if (!present) {
+        if (!index.count(key)) {
+          index.emplace(key, state->entries.size());
           state->entries.emplace_back(key, it->second);
           state->key_locations.push_back(locationOf(file, it->first.Mark()));
         }
@@ -239,21 +240,17 @@ SourceLocation ConfigMap::location() const { return state_->where; }
 const std::filesystem::path& ConfigMap::directory() const { return state_->doc->directory; }
 
 SourceLocation ConfigMap::location(std::string_view key) const {
-  for (size_t i = 0; i < state_->entries.size(); ++i) {
-    if (state_->entries[i].first == key) {
-      SourceLocation loc = locationOf(state_->doc->name, state_->entries[i].second.Mark());
-      return loc.line > 0 ? loc : state_->key_locations[i];
-    }
-  }
-  return state_->where;
+  const auto it = state_->index.find(key);
+  if (it == state_->index.end()) return state_->where;
+  const size_t i = it->second;
+  SourceLocation loc = locationOf(state_->doc->name, state_->entries[i].second.Mark());
+  return loc.line > 0 ? loc : state_->key_locations[i];
 }
 
 const YAML::Node* ConfigMap::find(std::string_view key) const {
   state_->queried.emplace(key);
-  for (const auto& [k, v] : state_->entries) {
-    if (k == key) return &v;
-  }
-  return nullptr;
+  const auto it = state_->index.find(key);
+  return it == state_->index.end() ? nullptr : &state_->entries[it->second].second;
 }
 
 bool ConfigMap::has(std::string_view key) const { return find(key) != nullptr; }

@@ -17,6 +17,16 @@ void BM_ReadDefaultScene(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadDefaultScene);
 
+// A bake section of N assets (one mapping of N keys): reading it must grow linearly (the key
+// index makes lookups, locations and the duplicate check log-time; it was quadratic).
+void BM_ReadManyAssets(benchmark::State& state) {
+  std::string text = "bake:\n";
+  for (int64_t i = 0; i < state.range(0); ++i) text += "  a" + std::to_string(i) + ": {generator: icosphere, level: 0}\n";
+  for (auto _ : state) benchmark::DoNotOptimize(readBakeScene(loadConfigString(text, "many.yaml")));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ReadManyAssets)->RangeMultiplier(4)->Range(1 << 10, 1 << 16)->Complexity(benchmark::oNLogN)->Unit(benchmark::kMillisecond);
+
 void BM_RecipeKey(benchmark::State& state) {
   Recipe recipe = readBakeScene(defaultScene(), {"render"}).assets[0].recipe;
   for (auto _ : state) benchmark::DoNotOptimize(recipe.key());
