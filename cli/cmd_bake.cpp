@@ -60,7 +60,7 @@ void printTable(const std::vector<const AssetRequest*>& assets, const std::vecto
 int runBake(const GlobalOptions& global, const BakeOptions& options) {
   auto start = std::chrono::steady_clock::now();
   ConfigDocument doc = options.scene ? loadConfigFile(*options.scene) : bake::defaultScene();
-  bake::BakeScene scene = bake::readBakeScene(doc, kOtherSections);
+  bake::BakeScene scene = readScene(doc);
   const std::vector<size_t> order = bake::bakeOrder(scene, options.only);
   std::vector<const AssetRequest*> assets;
   for (size_t i : order) assets.push_back(&scene.assets[i]);

@@ -339,26 +339,26 @@ void addDiffCommand(CLI::App& app, DiffOptions& o) {
   cmd->footer(kDiffHelp);
   cmd->add_option("a", o.a, "the image, pattern or directory under test")->required();
   cmd->add_option("b", o.b, "the reference image, pattern or directory")->required();
-  auto nonneg = CLI::NonNegativeNumber;
-  cmd->add_option("--fail", o.thresholds.fail, "per-channel error over which a pixel fails")->check(nonneg)->capture_default_str();
-  cmd->add_option("--failpercent", o.thresholds.failpercent, "percent of pixels allowed to fail")->check(CLI::Range(0.0, 100.0))->capture_default_str();
-  cmd->add_option("--hardfail", o.thresholds.hardfail, "fail if any error exceeds this")->check(nonneg)->capture_default_str();
-  cmd->add_option("--warn", o.thresholds.warn, "per-channel error over which a pixel warns")->check(nonneg)->capture_default_str();
-  cmd->add_option("--warnpercent", o.thresholds.warnpercent, "percent of pixels allowed to warn")->check(CLI::Range(0.0, 100.0))->capture_default_str();
-  cmd->add_option("--hardwarn", o.thresholds.hardwarn, "warn if any error exceeds this (default: inf)")->check(nonneg);
+  constexpr double kHuge = 1e300;
+  cmd->add_option("--fail", o.thresholds.fail, "per-channel error over which a pixel fails")->check(number(0, kHuge))->capture_default_str();
+  cmd->add_option("--failpercent", o.thresholds.failpercent, "percent of pixels allowed to fail")->check(number(0, 100))->capture_default_str();
+  cmd->add_option("--hardfail", o.thresholds.hardfail, "fail if any error exceeds this")->check(number(0, kHuge, true))->capture_default_str();
+  cmd->add_option("--warn", o.thresholds.warn, "per-channel error over which a pixel warns")->check(number(0, kHuge))->capture_default_str();
+  cmd->add_option("--warnpercent", o.thresholds.warnpercent, "percent of pixels allowed to warn")->check(number(0, 100))->capture_default_str();
+  cmd->add_option("--hardwarn", o.thresholds.hardwarn, "warn if any error exceeds this (default: inf)")->check(number(0, kHuge, true));
   cmd->add_option("--channels", o.channels, "compare only these channels, e.g. R,G,B (default: all; both images must have the same set)")->delimiter(',');
   cmd->add_option("--alpha", o.alpha, "compare: alpha is a channel like the others; ignore: skip A; premultiply: compare color times alpha")
       ->check(CLI::IsMember({"compare", "ignore", "premultiply"}))->capture_default_str();
-  cmd->add_option("--scale", o.scale, "multiply both images by this before comparing (float images with large values)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--scale", o.scale, "multiply both images by this before comparing (float images with large values)")->check(number(1e-30, kHuge))->capture_default_str();
   cmd->add_option("--frames", o.frames, "frame range A-B, A-BxS (every S-th) or N for #### / %04d patterns; default: the frames found on disk");
   cmd->add_option("--out", o.out, "write a difference image (.exr or .png; a directory for sequences and directories)");
-  cmd->add_option("--out-scale", o.out_scale, "scale of the absolute difference image (default: 1 / max error)")->check(CLI::PositiveNumber);
+  cmd->add_option("--out-scale", o.out_scale, "scale of the absolute difference image (default: 1 / max error)")->check(number(1e-30, kHuge));
   cmd->add_option("--metric", o.metrics, "extra metric: flip (NVIDIA's FLIP, LDR or HDR)")->check(CLI::IsMember({"flip"}));
-  cmd->add_option("--flip-fail", o.flip_fail, "fail when the mean FLIP error exceeds this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--flip-fail", o.flip_fail, "fail when the mean FLIP error exceeds this")->check(number(0, 1))->capture_default_str();
   cmd->add_option("--flip-mode", o.flip_mode, "ldr, hdr, or auto (hdr for half/float images, ldr for 8/16-bit ones)")
       ->check(CLI::IsMember({"auto", "ldr", "hdr"}))->capture_default_str();
   cmd->add_option("--ppd", o.ppd, "FLIP viewing condition in pixels per degree (default: 0.7 m from a 0.7 m wide 3840-pixel display)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(number(1e-3, 1e6))->capture_default_str();
   cmd->add_option("--tonemapper", o.tonemapper, "HDR-FLIP tone mapper: aces, hable, reinhard")->check(CLI::IsMember({"aces", "hable", "reinhard"}))->capture_default_str();
 }
 

@@ -42,8 +42,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (options.frames.empty()) {
     for (int f = 0; f < s.timeline.frames(); ++f) frames.push_back(f);
   } else {
-    frames = parseFrameRange(options.frames, "--frames");
-    if (frames.back() >= s.timeline.frames()) throw usageError(fmt::format("--frames {}: the sequence has frames 0-{}", options.frames, s.timeline.frames() - 1));
+    frames = parseFrameRange(options.frames, "--frames", s.timeline.frames() - 1);
   }
   render::RenderJob job;
   job.doc = &doc;

@@ -2,19 +2,7 @@
 // JSON Schema of the scene file, from the declarations in the code.
 #include "commands.h"
 
-#ifdef DUSK_HAVE_RENDER
-#include "dusk/render/settings.h"
-#endif
-
 namespace dusk::cli {
-
-std::vector<bake::SceneSection> sceneSections() {
-#ifdef DUSK_HAVE_RENDER
-  return {render::renderSection()};
-#else
-  return {};
-#endif
-}
 
 void addSchemaCommand(CLI::App& app, SchemaOptions& options) {
   CLI::App* cmd = app.add_subcommand("schema", "print the scene file's JSON Schema (--json, the default) or its reference, docs/config.md (--markdown)");

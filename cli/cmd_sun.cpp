@@ -21,17 +21,17 @@ namespace dusk::cli {
 
 void addSunCommand(CLI::App& app, SunOptions& o) {
   CLI::App* cmd = app.add_subcommand("sun", "solar position (NREL SPA), sunrise, solar noon, sunset, twilights and golden hours");
-  cmd->add_option("--lat", o.latitude, "latitude in degrees, north positive")->required()->check(CLI::Range(-90.0, 90.0));
-  cmd->add_option("--lon", o.longitude, "longitude in degrees, east positive")->required()->check(CLI::Range(-180.0, 180.0));
+  cmd->add_option("--lat", o.latitude, "latitude in degrees, north positive")->required()->check(number(-90.0, 90.0));
+  cmd->add_option("--lon", o.longitude, "longitude in degrees, east positive")->required()->check(number(-180.0, 180.0));
   cmd->add_option("--elevation", o.elevation, "observer elevation above sea level in metres (default 0)")
-      ->check(CLI::Range(-6500000.0, 1e7));
+      ->check(number(-6500000.0, 1e7));
   cmd->add_option("--date", o.date, "local date, YYYY-MM-DD (years -2000..6000)")->required();
   cmd->add_option("--time", o.time, "local time of the position, HH:MM[:SS] (default 12:00:00)");
   cmd->add_option("--tz", o.tz, "UTC offset of the local date and times, ±HH:MM or Z (default +00:00)");
-  cmd->add_option("--pressure", o.pressure, "air pressure in mbar, for refraction (default 1013.25)")->check(CLI::Range(0.0, 5000.0));
-  cmd->add_option("--temperature", o.temperature, "air temperature in °C, for refraction (default 12)")->check(CLI::Range(-272.99, 6000.0));
+  cmd->add_option("--pressure", o.pressure, "air pressure in mbar, for refraction (default 1013.25)")->check(number(0.0, 5000.0));
+  cmd->add_option("--temperature", o.temperature, "air temperature in °C, for refraction (default 12)")->check(number(-272.99, 6000.0));
   cmd->add_option("--delta-t", o.delta_t, "ΔT = TT - UT in seconds (default: Espenak & Meeus 2006 for the date)")
-      ->check(CLI::Range(-8000.0, 8000.0));
+      ->check(number(-8000.0, 8000.0));
 }
 
 namespace {

@@ -21,6 +21,12 @@ namespace dusk::cli {
 inline const std::vector<std::string> kOtherSections = {"render"};
 // Their references (the render section when dusk is built with the renderer).
 std::vector<bake::SceneSection> sceneSections();
+// Reads a scene file's bake section and checks every other section (config Errors, exit 2).
+bake::BakeScene readScene(const ConfigDocument& doc);
+
+// The check of a number option: a finite number (CLI11's own range checks let NaN through) in
+// lo..hi; with allow_infinity, +inf is accepted too (a threshold that is off).
+CLI::Validator number(double lo, double hi, bool allow_infinity = false);
 
 // Options shared by every subcommand (accepted before or after the subcommand name).
 struct GlobalOptions {

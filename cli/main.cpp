@@ -5,6 +5,7 @@
 
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -16,6 +17,21 @@
 #include "dusk/version.h"
 
 namespace dusk::cli {
+
+CLI::Validator number(double lo, double hi, bool allow_infinity) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v)) return fmt::format("{} is not a number", text);
+        if (std::isnan(v) || (std::isinf(v) && !(allow_infinity && v > 0))) {
+          return fmt::format("{} is not allowed: expected a finite number in {}..{}{}", text, lo, hi, allow_infinity ? " (or inf)" : "");
+        }
+        if (std::isfinite(v) && (v < lo || v > hi)) return fmt::format("{} is not in {}..{}", text, lo, hi);
+        return {};
+      },
+      fmt::format("NUMBER in {}..{}{}", lo, hi, allow_infinity ? " or inf" : ""));
+}
+
 
 int GlobalOptions::effectiveJobs() const {
   if (jobs > 0) return jobs;

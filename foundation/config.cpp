@@ -61,6 +61,13 @@ std::string describe(const YAML::Node& node) {
 
 bool isPlain(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
+// What a value that should be a number or a boolean is: a quoted scalar says that the quotes are
+// the problem.
+std::string describeScalar(const YAML::Node& node) {
+  if (node.IsScalar() && !isPlain(node)) return fmt::format("the quoted string \"{}\" (write numbers and booleans without quotes)", node.Scalar());
+  return describe(node);
+}
+
 std::string numberText(double v) { return fmt::format("{}", v); }
 
 ConfigDocument parseDocument(std::string_view text, const std::string& name, const std::filesystem::path& dir) {
@@ -155,15 +162,22 @@ std::optional<std::string> closestMatch(std::string_view name, const std::vector
 }
 
 ConfigDocument loadConfigFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
   std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw Error(ExitCode::kUsage, fmt::format("{}: cannot read the config file (missing or not a readable file)", path.string()));
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw Error(ExitCode::kUsage, fmt::format("{}: not a regular file (a config file must be one)", path.string()));
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ExitCode::kUsage, fmt::format("{}: cannot read the config file (missing or not a readable file)", path.string()));
+  // Read in chunks, at most one past the limit: a growing or endless file stops there.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxConfigBytes && in.read(chunk, sizeof chunk).gcount() > 0) text.append(chunk, static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) {
+    throw Error(ExitCode::kUsage, fmt::format("{}: larger than {} MiB, the limit for a config file", path.string(), kMaxConfigBytes >> 20));
+  }
   std::filesystem::path dir = path.parent_path();
-  return parseDocument(ss.str(), path.string(), dir.empty() ? std::filesystem::path(".") : dir);
+  return parseDocument(text, path.string(), dir.empty() ? std::filesystem::path(".") : dir);
 }
 
 ConfigDocument loadConfigString(std::string_view text, const std::string& name, const std::filesystem::path& directory) {
@@ -243,6 +257,8 @@ SourceLocation ConfigMap::location(std::string_view key) const {
   const auto it = state_->index.find(key);
   if (it == state_->index.end()) return state_->where;
   const size_t i = it->second;
+  // An empty value (`level:`) has yaml-cpp's mark of the next token: point at its own key instead.
+  if (state_->entries[i].second.IsNull()) return state_->key_locations[i];
   SourceLocation loc = locationOf(state_->doc->name, state_->entries[i].second.Mark());
   return loc.line > 0 ? loc : state_->key_locations[i];
 }
@@ -308,7 +324,7 @@ int64_t ConfigMap::integer(std::string_view key, int64_t lo, int64_t hi, std::op
   auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
   bool ok = isPlain(*node) && !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
   if (!ok || value < lo || value > hi) {
-    std::string got = ok ? s : isPlain(*node) ? fmt::format("\"{}\"", s) : describe(*node);
+    std::string got = ok ? s : isPlain(*node) ? fmt::format("\"{}\"", s) : describeScalar(*node);
     throw error(key, fmt::format("expected {}, got {}", expected, got));
   }
   return value;
@@ -334,7 +350,7 @@ double ConfigMap::checkedNumber(const YAML::Node& node, std::string_view where, 
     ok = ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(value);
   }
   if (!ok || value < lo || value > hi) {
-    std::string got = ok ? s : isPlain(node) ? fmt::format("\"{}\"", s) : describe(node);
+    std::string got = ok ? s : isPlain(node) ? fmt::format("\"{}\"", s) : describeScalar(node);
     throw configError(locationOf(state_->doc->name, node.Mark()), keyPath(where), fmt::format("expected {}, got {}", expected, got));
   }
   return value;
@@ -377,7 +393,7 @@ bool ConfigMap::boolean(std::string_view key, std::optional<bool> fallback) cons
     if (s == "true" || s == "True" || s == "TRUE") return true;
     if (s == "false" || s == "False" || s == "FALSE") return false;
   }
-  throw error(key, fmt::format("expected true or false, got {}", describe(*node)));
+  throw error(key, fmt::format("expected true or false, got {}", describeScalar(*node)));
 }
 
 std::string ConfigMap::string(std::string_view key, std::optional<std::string> fallback) const {

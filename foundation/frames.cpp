@@ -19,7 +19,7 @@ std::optional<FramePattern> parseFramePattern(const std::string& s) {
   return std::nullopt;
 }
 
-std::vector<long> parseFrameRange(const std::string& text, const std::string& option) {
+std::vector<long> parseFrameRange(const std::string& text, const std::string& option, long last_frame) {
   static const std::regex kRange("([0-9]{1,9})(?:-([0-9]{1,9})(?:x([0-9]{1,9}))?)?");
   std::smatch m;
   if (!std::regex_match(text, m, kRange)) throw usageError(fmt::format("{} {}: expected A-B, A-BxS or N, e.g. 1-48 or 1-48x2", option, text));
@@ -27,6 +27,7 @@ std::vector<long> parseFrameRange(const std::string& text, const std::string& op
   const long step = m[3].matched ? std::stol(m[3].str()) : 1;
   if (last < first) throw usageError(fmt::format("{} {}: the range is empty ({} > {})", option, text, first, last));
   if (step < 1) throw usageError(fmt::format("{} {}: the step must be at least 1", option, text));
+  if (last > last_frame) throw usageError(fmt::format("{} {}: the sequence has frames 0-{}", option, text, last_frame));
   std::vector<long> frames;
   for (long f = first; f <= last; f += step) frames.push_back(f);
   return frames;

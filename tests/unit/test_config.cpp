@@ -139,7 +139,7 @@ TEST(Config, UnreadableFile) {
     loadConfigFile(dir.path());  // a directory
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("cannot read the config file"));
+    EXPECT_THAT(e.what(), HasSubstr("not a regular file"));
   }
 }
 

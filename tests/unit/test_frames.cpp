@@ -25,6 +25,10 @@ TEST(Frames, Ranges) {
   EXPECT_EQ(parseFrameRange("1-10x3", "--frames"), (std::vector<long>{1, 4, 7, 10}));
   EXPECT_THROW(parseFrameRange("5-1", "--frames"), Error);
   EXPECT_THROW(parseFrameRange("1-4x0", "--frames"), Error);
+  // Checked before the list is made: a huge range fails at once (it used to allocate gigabytes).
+  EXPECT_THROW(parseFrameRange("0-999999999", "--frames", 47), Error);
+  EXPECT_THROW(parseFrameRange("0-999999999", "--frames"), Error);
+  EXPECT_EQ(parseFrameRange("0-99999x99999", "--frames").size(), 2u);
   try {
     parseFrameRange("a-b", "--frames");
     FAIL();

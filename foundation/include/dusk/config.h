@@ -32,8 +32,12 @@ struct ConfigDocument {
   std::string text;                 // the file's bytes (for the config hash of render outputs)
 };
 
-// Reads and parses a config file. Unreadable, empty, invalid UTF-8, invalid YAML, several
-// documents, or a document that is not a mapping: a config Error (exit 2) naming the file.
+// The largest config file dusk reads (bytes).
+inline constexpr size_t kMaxConfigBytes = 16u << 20;
+
+// Reads and parses a config file. Unreadable, not a regular file, larger than kMaxConfigBytes,
+// empty, invalid UTF-8, invalid YAML, several documents, or a document that is not a mapping: a
+// config Error (exit 2) naming the file.
 ConfigDocument loadConfigFile(const std::filesystem::path& path);
 // The same for text already in memory (the embedded default scene); `name` is used in messages.
 ConfigDocument loadConfigString(std::string_view text, const std::string& name,

@@ -20,7 +20,12 @@ struct FramePattern {
 // The pattern in `text`, or nullopt when it has no '#' run and no %d.
 std::optional<FramePattern> parseFramePattern(const std::string& text);
 
-// The frames of "A-B[xS]" or "N"; a usage Error naming `option` and what is allowed otherwise.
-std::vector<long> parseFrameRange(const std::string& text, const std::string& option);
+// At most this many frames in a range (the longest sequence a scene may have).
+inline constexpr long kMaxFrames = 100000;
+
+// The frames of "A-B[xS]" or "N", none above `last_frame` (a sequence's frames are
+// 0..last_frame); a usage Error naming `option` and what is allowed otherwise. The range is checked
+// before any frame is listed.
+std::vector<long> parseFrameRange(const std::string& text, const std::string& option, long last_frame = kMaxFrames - 1);
 
 }  // namespace dusk

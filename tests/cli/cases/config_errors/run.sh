@@ -1,7 +1,15 @@
 # cli.config_errors: every config error names the file, line, column and key path, exits 2 and
 # writes nothing. The scenes are this folder's fixtures; ref/case.log holds the exact messages.
-for scene in bad typo dup empty utf missing; do
+# null.yaml: an empty value is reported at its own key (not the next one); quoted.yaml: a quoted
+# number says that the quotes are the problem; render.yaml: dusk bake checks the render section too.
+for scene in bad typo dup empty utf null quoted render missing; do
   run 2 bake $scene.yaml
+  record err.txt
+done
+# Not a regular file, or larger than the 16 MiB limit: refused before reading (no endless read).
+head -c $((16 * 1024 * 1024 + 1)) /dev/zero | tr '\0' '#' > huge.yaml
+for scene in /dev/zero . huge.yaml; do
+  run 2 bake $scene
   record err.txt
 done
 [[ ! -e cache ]] || fail "a config error wrote to the cache"
