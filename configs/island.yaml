@@ -3,7 +3,6 @@
 # This file is compiled into the `dusk` binary and used when no scene is given, so `dusk bake`
 # works from any directory. Every key is documented in docs/config.md; `dusk schema --markdown`
 # prints the generator parameter reference from the code itself.
-# The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
 
 # Scene seed (integer 0..4294967295, default 1). Every seeded generator uses it unless an asset
 # sets its own `seed`. Same seed + same dusk version = byte-identical assets.
