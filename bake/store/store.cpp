@@ -124,7 +124,7 @@ fs::path AssetStore::filePath(const Recipe& recipe, std::string_view extension) 
 
 fs::path AssetStore::manifestPath(const Recipe& recipe) const { return filePath(recipe, "json"); }
 
-std::optional<StoreEntry> AssetStore::lookup(const Recipe& recipe) const {
+std::optional<StoreEntry> AssetStore::lookup(const Recipe& recipe, const std::vector<std::string>& outputs) const {
   auto start = std::chrono::steady_clock::now();
   const fs::path manifest_path = manifestPath(recipe);
   std::error_code ec;
@@ -158,6 +158,15 @@ std::optional<StoreEntry> AssetStore::lookup(const Recipe& recipe) const {
     spdlog::warn("cache manifest {} is incomplete ({}); rebaking", manifest_path.string(), e.what());
     return std::nullopt;
   }
+  // The files must be the ones the generator writes for this recipe, in its order (an edited but
+  // well-formed manifest is not trusted).
+  std::vector<std::string> listed;
+  for (const StoredFile& f : entry.files) listed.push_back(f.extension);
+  if (listed != outputs) {
+    spdlog::warn("cache manifest {} lists the files {} where the generator writes {}; rebaking", manifest_path.string(),
+                 fmt::format("[{}]", fmt::join(listed, ", ")), fmt::format("[{}]", fmt::join(outputs, ", ")));
+    return std::nullopt;
+  }
   for (const StoredFile& f : entry.files) {
     if (!fs::is_regular_file(f.path, ec)) {
       spdlog::warn("cached file {} is missing; rebaking", f.path.string());
@@ -179,7 +188,7 @@ StoreEntry AssetStore::fetch(const Recipe& recipe, const std::vector<std::string
   const std::string key = recipe.key();
   KeyLock lock(root_ / recipe.generator / fmt::format(".{}.lock", key));
   if (!force) {
-    if (auto hit = lookup(recipe)) {
+    if (auto hit = lookup(recipe, outputs)) {
       hit->bake_seconds = secondsSince(start);
       return *hit;
     }

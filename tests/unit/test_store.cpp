@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 
 #include "dusk/atomic_file.h"
 #include "dusk/bake/scene.h"
@@ -50,7 +51,7 @@ TEST(Store, MissThenHit) {
   AssetStore store(dir.path());
   CountingGenerator counting;
   Generator g = counting.generator();
-  EXPECT_FALSE(store.lookup(recipeFor(1)));
+  EXPECT_FALSE(store.lookup(recipeFor(1), {"txt", "bin"}));
   StoreEntry baked = fetchAsset(store, g, recipeFor(1), {}, false);
   EXPECT_FALSE(baked.cached);
   EXPECT_EQ(counting.runs, 1);
@@ -145,6 +146,32 @@ TEST(Store, CorruptManifestIsRebaked) {
       "corrupt");
 }
 
+// Edited but well-formed manifests: the file list must be the generator's (it once crashed with
+// vector::_M_range_check on "files": [], and a removed entry was a hit).
+void expectRebakeAfterManifestEdit(const std::function<void(nlohmann::json&)>& edit) {
+  expectRebakeAfter(
+      [&](const AssetStore& store, const StoreEntry&) {
+        const fs::path path = store.manifestPath(recipeFor(7));
+        nlohmann::json m = nlohmann::json::parse(readFile(path));
+        edit(m);
+        writeFile(path, m.dump(2));
+        return path;
+      },
+      "where the generator writes [txt, bin]");
+}
+
+TEST(Store, ManifestWithNoFilesIsRebaked) {
+  expectRebakeAfterManifestEdit([](nlohmann::json& m) { m["files"] = nlohmann::json::array(); });
+}
+
+TEST(Store, ManifestMissingAFileIsRebaked) {
+  expectRebakeAfterManifestEdit([](nlohmann::json& m) { m["files"].erase(1); });
+}
+
+TEST(Store, ManifestWithFilesReorderedIsRebaked) {
+  expectRebakeAfterManifestEdit([](nlohmann::json& m) { std::swap(m["files"][0], m["files"][1]); });
+}
+
 TEST(Store, ForceRebakesAValidAsset) {
   test::TempDir dir;
   AssetStore store(dir.path());
@@ -182,7 +209,7 @@ TEST(Store, FailedGeneratorLeavesNothing) {
   // A generator that skips a declared output is a failure too.
   g.generate = [](const Params&, const GenerateContext&, ArtifactSink& sink) { writeFile(sink.file("txt"), "x"); };
   EXPECT_THROW(fetchAsset(store, g, recipeFor(1), {}, false), Error);
-  EXPECT_FALSE(store.lookup(recipeFor(1)));
+  EXPECT_FALSE(store.lookup(recipeFor(1), {"txt", "bin"}));
 }
 
 TEST(Store, IcosphereEndToEndIsDeterministic) {

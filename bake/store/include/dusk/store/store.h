@@ -47,8 +47,9 @@ class AssetStore {
   std::filesystem::path filePath(const Recipe& recipe, std::string_view extension) const;
   std::filesystem::path manifestPath(const Recipe& recipe) const;
 
-  // The valid entry for this recipe, or nullopt (with a warning naming any bad file).
-  std::optional<StoreEntry> lookup(const Recipe& recipe) const;
+  // The valid entry for this recipe whose files are `outputs` (extensions, in order), or nullopt
+  // (with a warning naming any bad file or a file list that is not `outputs`).
+  std::optional<StoreEntry> lookup(const Recipe& recipe, const std::vector<std::string>& outputs) const;
   // The entry for this recipe: looked up, or, when missing, invalid or forced, made by `produce`,
   // which must write exactly the files `outputs` lists (by extension, in order) into the sink.
   StoreEntry fetch(const Recipe& recipe, const std::vector<std::string>& outputs, const std::function<void(ArtifactSink&)>& produce,
