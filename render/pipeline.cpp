@@ -5,9 +5,13 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <map>
 
+#include "dusk/atomic_file.h"
 #include "dusk/bake/scheduler.h"
 #include "dusk/error.h"
 #include "dusk/hash.h"
@@ -56,13 +60,21 @@ AssetFiles bakeAssets(const RenderJob& job) {
   return files;
 }
 
-void createOutputFolders(const RenderSettings& s) {
+// Makes the output folders and checks, with a file made and removed there, that they take files:
+// a read-only or unwritable folder is an error before any baking or GL work.
+void prepareOutputFolders(const RenderSettings& s) {
   for (const FramePattern* p : {&s.output, s.preview ? &*s.preview : nullptr}) {
     if (!p) continue;
     fs::path dir = fs::path(p->name(0)).parent_path();
     std::error_code ec;
     if (!dir.empty()) fs::create_directories(dir, ec);
     if (ec) throw runtimeError(fmt::format("cannot create the output directory {}: {}", dir.string(), ec.message()));
+    AtomicFile probe(fs::path(p->name(0)));  // removed when it goes, never committed
+    if (std::FILE* f = std::fopen(probe.tempPath().c_str(), "wb")) {
+      std::fclose(f);
+    } else {
+      throw runtimeError(fmt::format("cannot write in the output directory {}: {}", dir.empty() ? "." : dir.string(), std::strerror(errno)));
+    }
   }
 }
 
@@ -80,8 +92,8 @@ RenderReport renderSequence(const RenderJob& job, Progress& progress) {
   const RenderSettings& s = *job.settings;
   warnAbout(s);
   if (s.preview) output::Preview check(s.view);  // a bad view is a usage error before any work
+  prepareOutputFolders(s);
   const AssetFiles files = bakeAssets(job);
-  createOutputFolders(s);
 
   auto context = gl::GlContext::create(job.backend);
   Renderer renderer(*context, s, files, job.shader_dir);

@@ -42,6 +42,7 @@ class KeyLock {
   explicit KeyLock(const fs::path& path) {
     std::error_code ec;
     fs::create_directories(path.parent_path(), ec);
+    if (ec) throw runtimeError(fmt::format("cannot create the cache directory {}: {}", path.parent_path().string(), ec.message()));
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw runtimeError(fmt::format("cannot open lock file {}: {}", path.string(), std::strerror(errno)));
     while (::flock(fd_, LOCK_EX) != 0) {

@@ -15,7 +15,8 @@ TESTS="$SRC/tests/cli"
 CASE_DIR="$TESTS/cases/$CASE"
 [[ -f "$CASE_DIR/run.sh" ]] || { echo "harness: no case $CASE (no $CASE_DIR/run.sh)" >&2; exit 2; }
 WORK=$(mktemp -d /tmp/dusk-cli.XXXXXX)
-trap 'rm -rf "$WORK"' EXIT
+CLEANUPS=()  # what a case asked to undo when it ends (at_exit in lib.sh), then the scratch folder
+trap 'for c in "${CLEANUPS[@]}"; do eval "$c"; done; rm -rf "$WORK"' EXIT
 cd "$WORK"
 find "$CASE_DIR" -maxdepth 1 -type f ! -name run.sh -exec cp {} . \;
 export DUSK_CACHE="$WORK/cache"

@@ -5,6 +5,7 @@
 #   py CHECK ARGS...       a check of tests/cli/dusk_test.py
 #   record FILE            appends the last run's command and FILE to case.log, which the harness
 #                          compares with the case's ref/case.log
+#   at_exit COMMAND        runs COMMAND when the case ends, passed or not (unmounts)
 #   fail MESSAGE           fails the case
 fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
 run() {
@@ -18,6 +19,7 @@ contains() { grep -qF -- "$2" "$1" || { echo "--- $1:" >&2; cat "$1" >&2; fail "
 lacks() { ! grep -qF -- "$2" "$1" || { cat "$1" >&2; fail "$1 should not contain: $2"; }; }
 py() { python3 "$TESTS/dusk_test.py" "$@"; }
 json() { py json "$1" "$2" || fail "JSON check failed on $1: $2"; }
+at_exit() { CLEANUPS+=("$*"); }
 record() { { echo "\$ $LAST_RUN: $1"; cat "$1"; } >> case.log; }
 # The scene file's bake part (everything before its render section).
 bake_section() { sed -n '1,/^render:/p' "$1" | sed '$d'; }
