@@ -216,6 +216,7 @@ Image readPart(Reader& in, const Imf::Header& header) {
   std::stable_sort(image.channels.begin(), image.channels.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   image.pixel_type = all_half ? "half" : "float";
   const size_t nch = image.channels.size();
+  if (std::string why = imageSizeProblem(image.width, image.height, static_cast<long long>(nch)); !why.empty()) throw std::runtime_error(why);
   image.pixels.resize(static_cast<size_t>(image.width) * image.height * nch);
   Imf::FrameBuffer frame;
   for (size_t c = 0; c < nch; ++c) {

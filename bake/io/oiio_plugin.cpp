@@ -21,6 +21,7 @@ std::string readImage(const std::string& path, Image& out) {
   if (!in) return OIIO::geterror();
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.depth > 1) return "volume images are not supported";
+  if (std::string why = imageSizeProblem(spec.width, spec.height, spec.nchannels); !why.empty()) return why;
   out.width = spec.width;
   out.height = spec.height;
   out.channels = spec.channelnames;

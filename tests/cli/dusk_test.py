@@ -235,6 +235,18 @@ def check_schema(argv):
     return 0 if ok else 1
 
 
+def check_bounded(argv):
+    """bounded MIB RC CMD...: CMD exits RC with at most MIB MiB of peak memory (stderr in err.txt)."""
+    import resource
+    limit, rc, cmd = int(argv[1]), int(argv[2]), argv[3:]
+    with open("err.txt", "w") as err:
+        got = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=err).returncode
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024
+    print(f"{' '.join(cmd)}: exit {got}, peak {peak} MiB")
+    assert got == rc, f"exit {got}, expected {rc}"
+    assert peak <= limit, f"peak memory {peak} MiB > {limit} MiB"
+
+
 def main():
     name = sys.argv[1]
     check = globals().get("check_" + name)

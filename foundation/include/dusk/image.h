@@ -3,6 +3,7 @@
 // Values are whatever the file holds (scene-linear for EXR; 8/16-bit files are normalized to 0..1).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <map>
@@ -14,6 +15,21 @@
 namespace dusk {
 
 using ImageAttribute = std::variant<int, float, std::string>;
+
+// The largest image dusk reads: at most kMaxImageSide pixels a side and kMaxImageValues values
+// (pixels x channels: 1 GiB of floats). Readers check a file's header against it before they
+// allocate anything, so a crafted header cannot take the machine's memory.
+inline constexpr long long kMaxImageSide = 65536, kMaxImageValues = 1LL << 28;
+
+// Empty when an image of this size may be read, else why not (for a message naming the file).
+inline std::string imageSizeProblem(long long width, long long height, long long channels) {
+  if (width <= 0 || height <= 0) return "has no pixels (" + std::to_string(width) + "x" + std::to_string(height) + ")";
+  if (width > kMaxImageSide || height > kMaxImageSide || width * height * std::max(1LL, channels) > kMaxImageValues) {
+    return std::to_string(width) + "x" + std::to_string(height) + " with " + std::to_string(channels) +
+           " channels is larger than dusk reads (at most 65536 pixels a side and 268435456 values)";
+  }
+  return {};
+}
 
 struct Image {
   int width = 0;

@@ -1,0 +1,15 @@
+# cli.crafted_headers: image headers that claim far more pixels than the file holds (a 69-byte PNG
+# of 20000x20000; an EXR whose data window is 50000²) fail at once with exit 1 and a message naming
+# the file, without allocating the pixels (they once took 6.4 GB): dusk diff, and the same PNG as a
+# heightmap_file.
+for f in huge.png huge.exr; do
+  py bounded 400 1 "$DUSK" diff $f $f || fail "dusk diff $f"
+  contains err.txt "$f"
+done
+contains err.txt "cannot read huge.exr"
+py bounded 400 1 "$DUSK" diff huge.png huge.png
+contains err.txt "20000x20000 with 1 channels is larger than dusk reads"
+printf 'bake:\n  ground: {generator: heightmap_file, file: huge.png}\n' > scene.yaml
+py bounded 400 2 "$DUSK" bake scene.yaml || fail "heightmap_file huge.png"
+contains err.txt "scene.yaml:2:45: bake.ground.file: cannot read ./huge.png"
+contains err.txt "20000x20000 with 1 channels is larger than dusk reads"
