@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (ctest: unit and CLI tests).
 # Ends with a one-line summary; exits non-zero when anything fails.
-#   scripts/test.sh [ctest arguments, e.g. -L cli or -R Store]
+#   scripts/test.sh [--sanitize] [ctest arguments, e.g. -L cli or -R Store]
+# --sanitize: an AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/ (any finding
+# fails the test that made it; leak suppressions in tests/sanitize/lsan.supp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
+if [[ ${1:-} == --sanitize ]]; then
+  shift
+  export BUILD_DIR=${BUILD_DIR:-build-asan} BUILD_TYPE=${BUILD_TYPE:-RelWithDebInfo}
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/sanitize/lsan.supp:print_suppressions=0"
+  sanitize=(-DDUSK_SANITIZE=ON -DDUSK_BUILD_BENCH=OFF)
+else
+  sanitize=()
+fi
 scripts/deps.sh
-scripts/build.sh -DDUSK_BUILD_TESTS=ON
+scripts/build.sh -DDUSK_BUILD_TESTS=ON "${sanitize[@]}"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 set +e
