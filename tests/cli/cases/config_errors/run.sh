@@ -2,6 +2,11 @@
 # writes nothing. The scenes are this folder's fixtures; ref/case.log holds the exact messages.
 # null.yaml: an empty value is reported at its own key (not the next one); quoted.yaml: a quoted
 # number says that the quotes are the problem; render.yaml: dusk bake checks the render section too.
+# docs/config.md's example error is one dusk prints: bad.yaml's.
+example=$(sed -n 's/^    \(bad\.yaml:[0-9]*:[0-9]*: .*\)$/\1/p' "$SRC/docs/config.md")
+[[ -n $example ]] || fail "docs/config.md has no example error"
+run 2 bake bad.yaml
+contains err.txt "dusk: error: $example"
 for scene in bad typo dup empty utf null quoted render missing; do
   run 2 bake $scene.yaml
   record err.txt
