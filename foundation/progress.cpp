@@ -10,7 +10,8 @@ ProgressMode progressModeFor(std::string_view option, bool quiet, bool stderr_is
   return stderr_is_tty ? ProgressMode::kLive : ProgressMode::kLines;
 }
 
-Progress::Progress(ProgressMode mode, size_t total, std::FILE* out) : mode_(mode), total_(total), out_(out) {}
+Progress::Progress(ProgressMode mode, size_t total, std::FILE* out, double line_interval)
+    : mode_(mode), total_(total), out_(out), line_interval_(line_interval), last_line_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() {
   if (live_line_open_) {
@@ -27,7 +28,14 @@ void Progress::draw(std::string_view text) {
 
 void Progress::started(std::string_view item) {
   std::lock_guard lock(mutex_);
-  if (mode_ == ProgressMode::kLive) draw(fmt::format("[{}/{}] {} ...", done_, total_, item));
+  if (mode_ == ProgressMode::kLive) {
+    draw(fmt::format("[{}/{}] {} ...", done_, total_, item));
+  } else if (mode_ == ProgressMode::kLines &&
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - last_line_).count() >= line_interval_) {
+    std::fputs(fmt::format("[{}/{}] {} ...\n", done_, total_, item).c_str(), out_);
+    std::fflush(out_);
+    last_line_ = std::chrono::steady_clock::now();
+  }
 }
 
 void Progress::finished(std::string_view item, std::string_view status) {
@@ -38,6 +46,7 @@ void Progress::finished(std::string_view item, std::string_view status) {
   } else if (mode_ == ProgressMode::kLines) {
     std::fputs(fmt::format("[{}/{}] {} {}\n", done_, total_, item, status).c_str(), out_);
     std::fflush(out_);
+    last_line_ = std::chrono::steady_clock::now();
   }
 }
 

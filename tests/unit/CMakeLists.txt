@@ -3,6 +3,7 @@ add_executable(dusk_unit_tests
   test_cloud_volume.cpp
   test_compare.cpp
   test_config.cpp
+  test_progress.cpp
   test_recipe.cpp
   test_schema.cpp
   test_store.cpp

@@ -1,10 +1,13 @@
 // Progress reporting on stderr for multi-item jobs (the assets of a bake, the frames of a render).
 //
 // kLive redraws one line in place ("[3/7] baked clouds (1.2 s)"), for a terminal; kLines prints one
-// line per finished item, for logs and CI; kOff prints nothing. Mode "auto" picks kLive when stderr
-// is a TTY and kLines otherwise. Thread-safe.
+// line per finished item, for logs and CI, and a line for a started item (a frame's sample) when
+// nothing was printed for `line_interval` seconds, so that a long item still shows it is alive at
+// a bounded rate; kOff prints nothing. Mode "auto" picks kLive when stderr is a TTY and kLines
+// otherwise. Thread-safe.
 #pragma once
 
+#include <chrono>
 #include <cstdio>
 #include <mutex>
 #include <string>
@@ -19,7 +22,7 @@ ProgressMode progressModeFor(std::string_view option, bool quiet, bool stderr_is
 
 class Progress {
  public:
-  Progress(ProgressMode mode, size_t total, std::FILE* out = stderr);
+  Progress(ProgressMode mode, size_t total, std::FILE* out = stderr, double line_interval = 10.0);
   ~Progress();  // ends a live line
   void started(std::string_view item);
   void finished(std::string_view item, std::string_view status);
@@ -30,6 +33,8 @@ class Progress {
   size_t total_;
   size_t done_ = 0;
   std::FILE* out_;
+  double line_interval_;
+  std::chrono::steady_clock::time_point last_line_;
   std::mutex mutex_;
   bool live_line_open_ = false;
 };
