@@ -36,7 +36,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (!std::regex_match(options.resolution, m, kRes)) throw usageError(fmt::format("--resolution {}: expected WxH, e.g. 320x180", options.resolution));
     s.width = std::stoi(m[1].str());
     s.height = std::stoi(m[2].str());
-    if (s.width < 16 || s.height < 16) throw usageError("--resolution: at least 16x16");
+    if (s.width < render::kMinResolution || s.height < render::kMinResolution || s.width > render::kMaxResolution ||
+        s.height > render::kMaxResolution) {
+      throw usageError(fmt::format("--resolution {}: each side {}..{} pixels", options.resolution, render::kMinResolution, render::kMaxResolution));
+    }
   }
   std::vector<long> frames;
   if (options.frames.empty()) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 
 #include "dusk/atomic_file.h"
@@ -78,7 +79,54 @@ void prepareOutputFolders(const RenderSettings& s) {
   }
 }
 
+// Bytes per pixel of the frame's targets: the HDR target (RGBA32F + depth), the accumulation, the
+// post stack's three ping-pong targets and its final image, the display and motion targets.
+double targetBytesPerPixel(const RenderSettings& s) {
+  double bytes = 16 + 4 + 16;
+  if (!s.post.empty()) bytes += 4 * 16 + 4;
+  if (s.preview) bytes += 4;
+  if (s.motion_vectors) bytes += 16;
+  if (!s.water.normals.empty()) bytes += (8 + 4) * s.water.reflection * s.water.reflection;
+  return bytes;
+}
+
+double availableMemoryBytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  while (meminfo >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024.0;
+    meminfo.ignore(256, '\n');
+  }
+  return 0;  // unknown
+}
+
 }  // namespace
+
+void checkFrameFits(const gl::GlContext& context, const RenderSettings& s) {
+  GLint max_size = 0;
+  context.gl().GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (max_size > 0 && (s.width > max_size || s.height > max_size)) {
+    throw runtimeError(fmt::format("a {}x{} frame does not fit {}: its targets are at most {}x{} pixels", s.width, s.height,
+                                   context.info().renderer, max_size, max_size));
+  }
+  const bool software = context.info().renderer.find("llvmpipe") != std::string::npos || context.info().renderer.find("softpipe") != std::string::npos;
+  // Mesa's software drivers keep a texture under 2 GiB: the RGBA32F targets (16 bytes a pixel).
+  constexpr double kSoftwareTextureBytes = 2147483647.0;
+  if (software && 16.0 * s.width * s.height > kSoftwareTextureBytes) {
+    const double side = std::sqrt(kSoftwareTextureBytes / 16.0 * s.width / s.height);
+    throw runtimeError(fmt::format("a {}x{} frame does not fit {}: one RGBA32F target holds at most 2 GiB; at this aspect ratio about {}x{} fits",
+                                   s.width, s.height, context.info().renderer, static_cast<int>(side), static_cast<int>(side * s.height / s.width)));
+  }
+  const double need = targetBytesPerPixel(s) * s.width * s.height, have = availableMemoryBytes();
+  if (software && have > 0 && need > 0.8 * have) {
+    const double side = std::sqrt(0.8 * have / targetBytesPerPixel(s) * s.width / s.height);
+    throw runtimeError(fmt::format("a {}x{} frame needs about {:.1f} GiB for its targets on {}, with {:.1f} GiB of memory available: "
+                                   "at this aspect ratio about {}x{} fits",
+                                   s.width, s.height, need / (1 << 30), context.info().renderer, have / (1 << 30), static_cast<int>(side),
+                                   static_cast<int>(side * s.height / s.width)));
+  }
+}
 
 std::vector<std::string> renderAssets(const RenderSettings& s) {
   std::vector<std::string> names = {s.sky.dome, s.sky.gradient, s.sky.stars, s.terrain.heightmap, s.terrain.normal_map, s.terrain.materials};
@@ -96,6 +144,7 @@ RenderReport renderSequence(const RenderJob& job, Progress& progress) {
   const AssetFiles files = bakeAssets(job);
 
   auto context = gl::GlContext::create(job.backend);
+  checkFrameFits(*context, s);
   Renderer renderer(*context, s, files, job.shader_dir);
   for (const auto& [name, io] : renderer.passes()) spdlog::debug("pass {}: {}", name, io);
   RenderReport report;

@@ -356,7 +356,7 @@ const Schema<RenderSettings>& renderSchema() {
   using S = RenderSettings;
   static const Schema<S> schema =
       Schema<S>()
-          .custom(countOf(fieldSpec("resolution", FieldType::kNumbers, "pixels", "width and height", 16, 16384), 2),
+          .custom(countOf(fieldSpec("resolution", FieldType::kNumbers, "pixels", "width and height", kMinResolution, kMaxResolution), 2),
                   [](const S& r) { return nlohmann::json::array({r.width, r.height}); },
                   Schema<S>::Setter([](S& r, const nlohmann::json& j) {
                     r.width = j.at(0).get<int>();

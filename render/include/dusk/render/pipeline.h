@@ -44,6 +44,12 @@ struct RenderReport {
 // The asset names the settings draw (the bake order bakes their inputs too).
 std::vector<std::string> renderAssets(const RenderSettings& settings);
 
+// Whether the context can make the frame's targets: each side within the GL's
+// GL_MAX_TEXTURE_SIZE, and on a software renderer (llvmpipe: its targets live in memory) each
+// target under Mesa's 2 GiB a texture and their estimated memory within the memory available; a
+// runtime Error that says what fits otherwise.
+void checkFrameFits(const gl::GlContext& context, const RenderSettings& settings);
+
 // Renders job.frames, reporting each frame (and each sample) to `progress`.
 RenderReport renderSequence(const RenderJob& job, Progress& progress);
 

@@ -49,6 +49,10 @@ namespace dusk::render {
 using sequence::kFarPlane;
 using sequence::kNearPlane;
 
+// The frame size limits, for render.resolution and --resolution alike (pixels a side); what a GL
+// context can make is checked when the render starts (checkFrameFits in pipeline.h).
+inline constexpr int kMinResolution = 16, kMaxResolution = 16384;
+
 // time: local solar hours (start, end) or a UTC timeline (utc_start, utc_end, step).
 struct TimeSettings {
   double start = 5.5, end = 21.0;    // hours
