@@ -93,9 +93,7 @@ nlohmann::json exportAssets(const fs::path& dir, const std::string& scene_name,
     for (const store::StoredFile& f : entries[i].files) {
       std::string name = fmt::format("{}.{}", base, f.extension);
       AtomicFile out(dir / name);
-      std::error_code ec;
-      fs::copy_file(f.path, out.tempPath(), fs::copy_options::overwrite_existing, ec);
-      if (ec) throw runtimeError(fmt::format("cannot export {} to {}: {}", f.path.string(), (dir / name).string(), ec.message()));
+      copyFile(f.path, out.tempPath());
       out.commit();
       files.push_back({{"path", name}, {"bytes", f.bytes}, {"xxh3_128", f.hash}});
     }

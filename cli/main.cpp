@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "dusk/atomic_file.h"
 #include "dusk/config.h"
 #include "dusk/error.h"
 #include "dusk/log.h"
@@ -45,7 +46,9 @@ constexpr const char* kExitCodes =
     "  0  success\n"
     "  1  runtime failure (I/O, GL, generator, unreadable input)\n"
     "  2  usage or config error (nothing is written)\n"
-    "  3  a comparison found a difference (dusk diff)\n";
+    "  3  a comparison found a difference (dusk diff)\n"
+    "  4  internal error (a bug in dusk)\n"
+    "  130, 143  interrupted by SIGINT, SIGTERM (unfinished files removed)\n";
 
 // The first positional argument when it names no command (CLI11 would only say that a command is
 // required). Values of the shared options that take one are skipped.
@@ -131,6 +134,7 @@ int run(int argc, char** argv) {
 }  // namespace dusk::cli
 
 int main(int argc, char** argv) {
+  dusk::removeTempsOnInterrupt();  // before any thread starts
   try {
     return dusk::cli::run(argc, argv);
   } catch (const dusk::Error& e) {

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cerrno>
@@ -61,21 +62,20 @@ AssetFiles bakeAssets(const RenderJob& job) {
   return files;
 }
 
-// Makes the output folders and checks, with a file made and removed there, that they take files:
-// a read-only or unwritable folder is an error before any baking or GL work.
+// Makes the output folders and checks that they take files (a read-only or unwritable folder is an
+// error before any baking or GL work), and removes what killed renders left there.
 void prepareOutputFolders(const RenderSettings& s) {
   for (const FramePattern* p : {&s.output, s.preview ? &*s.preview : nullptr}) {
     if (!p) continue;
     fs::path dir = fs::path(p->name(0)).parent_path();
+    if (dir.empty()) dir = ".";
     std::error_code ec;
-    if (!dir.empty()) fs::create_directories(dir, ec);
+    fs::create_directories(dir, ec);
     if (ec) throw runtimeError(fmt::format("cannot create the output directory {}: {}", dir.string(), ec.message()));
-    AtomicFile probe(fs::path(p->name(0)));  // removed when it goes, never committed
-    if (std::FILE* f = std::fopen(probe.tempPath().c_str(), "wb")) {
-      std::fclose(f);
-    } else {
-      throw runtimeError(fmt::format("cannot write in the output directory {}: {}", dir.empty() ? "." : dir.string(), std::strerror(errno)));
+    if (::access(dir.c_str(), W_OK) != 0) {
+      throw runtimeError(fmt::format("cannot write in the output directory {}: {}", dir.string(), std::strerror(errno)));
     }
+    sweepStaleTemps(dir);
   }
 }
 

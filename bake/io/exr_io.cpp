@@ -158,7 +158,7 @@ void writeExrDirect(const std::filesystem::path& path, const Image& image, const
     out.setFrameBuffer(frame);
     out.writePixels(image.height);
   } catch (const std::exception& e) {
-    throw runtimeError(fmt::format("cannot write {}: {}", path.string(), e.what()));
+    throw runtimeError(nameTargetIn(fmt::format("cannot write {}: {}", path.string(), e.what()), path));
   }
 }
 
@@ -181,7 +181,7 @@ void writeExrPartsDirect(const std::filesystem::path& path, const std::vector<Ex
       part.writePixels(parts[i].image.height);
     }
   } catch (const std::exception& e) {
-    throw runtimeError(fmt::format("cannot write {}: {}", path.string(), e.what()));
+    throw runtimeError(nameTargetIn(fmt::format("cannot write {}: {}", path.string(), e.what()), path));
   }
 }
 

@@ -100,10 +100,11 @@ void writeImage(const fs::path& path, const Image& image, const ImageWriteOption
     writeExr(path, image, exr);
     return;
   }
-  const OiioPlugin& p = plugin();
-  AtomicFile file(path);
-  std::string error = p.write(file.tempPath().string(), image, options.bits, options.level);
+  std::vector<unsigned char> bytes;
+  std::string error = plugin().encode(path.string(), image, options.bits, options.level, bytes);
   if (!error.empty()) throw runtimeError(fmt::format("cannot write {}: {}", path.string(), error));
+  AtomicFile file(path);
+  writeFile(file.tempPath(), std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   file.commit();
 }
 

@@ -1,6 +1,7 @@
 // libdusk_oiio.so: OpenImageIO behind the OiioPlugin table. See oiio_plugin.h.
 #include "dusk/io/oiio_plugin.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 namespace dusk::io {
@@ -38,9 +39,12 @@ std::string readImage(const std::string& path, Image& out) {
   return in->close() ? "" : in->geterror();
 }
 
-std::string writeImage(const std::string& path, const Image& image, int bits, int level) {
+std::string encodeImage(const std::string& path, const Image& image, int bits, int level, std::vector<unsigned char>& bytes) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return OIIO::geterror();
+  if (!out->supports("ioproxy")) return "OpenImageIO cannot write this format to memory";
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  if (!out->set_ioproxy(&memory)) return out->geterror();
   OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT;
   OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channels.size()), type);
   spec.channelnames = image.channels;
@@ -57,7 +61,7 @@ std::string writeImage(const std::string& path, const Image& image, int bits, in
   return out->close() ? "" : out->geterror();
 }
 
-const OiioPlugin kPlugin = {kOiioPluginAbi, readImage, writeImage};
+const OiioPlugin kPlugin = {kOiioPluginAbi, readImage, encodeImage};
 
 }  // namespace
 }  // namespace dusk::io

@@ -81,7 +81,7 @@ class StoreSink : public ArtifactSink {
     for (const std::string& ext : allowed_) {
       auto it = files_.find(ext);
       std::error_code ec;
-      if (it == files_.end() || !fs::is_regular_file(it->second->tempPath(), ec)) {
+      if (it == files_.end() || fs::file_size(it->second->tempPath(), ec) == 0 || ec) {
         throw runtimeError(fmt::format("generator {} did not write its .{} file", recipe_.generator, ext));
       }
       StoredFile f;
@@ -188,6 +188,7 @@ StoreEntry AssetStore::fetch(const Recipe& recipe, const std::vector<std::string
   auto start = std::chrono::steady_clock::now();
   const std::string key = recipe.key();
   KeyLock lock(root_ / recipe.generator / fmt::format(".{}.lock", key));
+  sweepStaleTemps(root_ / recipe.generator);  // what killed bakes left in this generator's folder
   if (!force) {
     if (auto hit = lookup(recipe, outputs)) {
       hit->bake_seconds = secondsSince(start);

@@ -8,12 +8,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dusk/image.h"
 
 namespace dusk::io {
 
-inline constexpr int kOiioPluginAbi = 2;
+inline constexpr int kOiioPluginAbi = 3;
 
 struct OiioPlugin {
   int abi = kOiioPluginAbi;
@@ -21,7 +22,10 @@ struct OiioPlugin {
   std::string (*read)(const std::string& path, Image& out);
   // bits: 8 or 16 (unsigned integers, values 0..1 clamped and rounded) or 32 (float, e.g. TIFF).
   // level: zlib level for formats that deflate (PNG, TIFF with zip), -1 for the default.
-  std::string (*write)(const std::string& path, const Image& image, int bits, int level);
+  // Encodes into bytes in memory (the format from path's extension; no file is opened): OIIO's
+  // file writers do not report failed writes (a full disk gave a short PNG and no error), so the
+  // caller writes the bytes with checked I/O.
+  std::string (*encode)(const std::string& path, const Image& image, int bits, int level, std::vector<unsigned char>& bytes);
 };
 
 }  // namespace dusk::io
