@@ -105,7 +105,7 @@ int run(int argc, char** argv) {
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
     if (auto guess = closestMatch(*unknown, names)) message += fmt::format(" (did you mean \"{}\"?)", *guess);
-    std::fprintf(stderr, "dusk: error: %s; commands: %s\nRun 'dusk --help' for usage.\n", message.c_str(),
+    std::fprintf(stderr, "dusk: error: %s; commands: %s\nRun 'dusk --help' for usage.\n", printableText(message).c_str(),
                  fmt::format("{}", fmt::join(names, ", ")).c_str());
     return static_cast<int>(ExitCode::kUsage);
   }
@@ -114,7 +114,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version: printed on stdout, exit 0
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "dusk: error: %s\nRun 'dusk --help' for usage.\n", e.what());
+    std::fprintf(stderr, "dusk: error: %s\nRun 'dusk --help' for usage.\n", printableText(e.what()).c_str());
     return static_cast<int>(ExitCode::kUsage);
   }
 
@@ -133,21 +133,26 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace dusk::cli
 
+namespace {
+void printError(const std::string& message) {
+  std::fflush(stdout);
+  std::string line = "dusk: error: " + dusk::printableText(message) + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   dusk::removeTempsOnInterrupt();  // before any thread starts
   try {
     return dusk::cli::run(argc, argv);
   } catch (const dusk::Error& e) {
-    std::fflush(stdout);
-    std::fprintf(stderr, "dusk: error: %s\n", e.what());
+    printError(e.what());
     return static_cast<int>(e.exitCode());
   } catch (const std::logic_error& e) {  // a precondition of dusk's own code (or a library's) broken: a bug
-    std::fflush(stdout);
-    std::fprintf(stderr, "dusk: error: internal error: %s (a bug in dusk: please report it)\n", e.what());
+    printError(fmt::format("internal error: {} (a bug in dusk: please report it)", e.what()));
     return static_cast<int>(dusk::ExitCode::kInternal);
   } catch (const std::exception& e) {
-    std::fflush(stdout);
-    std::fprintf(stderr, "dusk: error: %s\n", e.what());
+    printError(e.what());
     return static_cast<int>(dusk::ExitCode::kRuntime);
   }
 }

@@ -9,6 +9,8 @@
 #include <limits>
 #include <set>
 #include <map>
+#include <optional>
+#include <yaml-cpp/depthguard.h>
 #include <sstream>
 
 namespace dusk {
@@ -70,6 +72,19 @@ std::string describeScalar(const YAML::Node& node) {
 
 std::string numberText(double v) { return fmt::format("{}", v); }
 
+std::string nestingProblem() { return fmt::format("sequences and mappings nested more than {} levels deep (the limit)", kMaxConfigDepth); }
+
+// The first node nested deeper than kMaxConfigDepth, if any.
+std::optional<YAML::Mark> tooDeep(const YAML::Node& node, int depth) {
+  if (!node.IsMap() && !node.IsSequence()) return std::nullopt;
+  if (depth > kMaxConfigDepth) return node.Mark();
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node child = node.IsMap() ? it->second : *it;
+    if (auto mark = tooDeep(child, depth + 1)) return mark;
+  }
+  return std::nullopt;
+}
+
 ConfigDocument parseDocument(std::string_view text, const std::string& name, const std::filesystem::path& dir) {
   size_t bad = findInvalidUtf8(text);
   if (bad != std::string_view::npos) {
@@ -78,8 +93,17 @@ ConfigDocument parseDocument(std::string_view text, const std::string& name, con
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(std::string(text));
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard (500 levels)
+    throw configError(locationOf(name, e.mark), "",
+                      nestingProblem());
   } catch (const YAML::ParserException& e) {
     throw configError(locationOf(name, e.mark), "", fmt::format("invalid YAML: {}", e.msg));
+  }
+  for (const YAML::Node& doc : docs) {
+    if (auto mark = tooDeep(doc, 1)) {
+      throw configError(locationOf(name, *mark), "",
+                        nestingProblem());
+    }
   }
   if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
     throw configError({name}, "", "the file is empty: expected a mapping of scene settings");

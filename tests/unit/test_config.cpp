@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "dusk/config.h"
+#include "dusk/log.h"
 #include "test_support.h"
 
 namespace dusk {
@@ -119,6 +120,14 @@ TEST(Config, InvalidUtf8NamesTheLine) {
   EXPECT_EQ(findInvalidUtf8("ok \xc3\xa9"), std::string_view::npos);
   EXPECT_EQ(findInvalidUtf8("\xed\xa0\x80"), 0u);  // a UTF-16 surrogate
   EXPECT_EQ(findInvalidUtf8("ab\xc0\xaf"), 2u);    // overlong encoding
+}
+
+TEST(Config, PrintableTextEscapesWhatIsNotUtf8Text) {
+  EXPECT_EQ(printableText("caf\xc3\xa9 ok\n\tnext"), "caf\xc3\xa9 ok\n\tnext");
+  EXPECT_EQ(printableText("a\xff\xfe b"), "a\\xff\\xfe b");
+  EXPECT_EQ(printableText("\x1b[31mred"), "\\x1b[31mred");
+  EXPECT_EQ(printableText("cut \xc3"), "cut \\xc3");  // a truncated sequence
+  EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xed\\xa0\\x80");
 }
 
 TEST(Config, InvalidYamlNamesTheLine) {

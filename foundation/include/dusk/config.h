@@ -34,9 +34,11 @@ struct ConfigDocument {
 
 // The largest config file dusk reads (bytes).
 inline constexpr size_t kMaxConfigBytes = 16u << 20;
+// The deepest nesting of sequences and mappings dusk reads (a scene nests 5 levels at most).
+inline constexpr int kMaxConfigDepth = 64;
 
 // Reads and parses a config file. Unreadable, not a regular file, larger than kMaxConfigBytes,
-// empty, invalid UTF-8, invalid YAML, several documents, or a document that is not a mapping: a
+// empty, invalid UTF-8, invalid YAML, nested deeper than kMaxConfigDepth, several documents, or a document that is not a mapping: a
 // config Error (exit 2) naming the file.
 ConfigDocument loadConfigFile(const std::filesystem::path& path);
 // The same for text already in memory (the embedded default scene); `name` is used in messages.

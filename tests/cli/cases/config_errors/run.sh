@@ -17,4 +17,15 @@ for scene in /dev/zero . huge.yaml; do
   run 2 bake $scene
   record err.txt
 done
+# Nesting beyond dusk's limit (64) and beyond yaml-cpp's guard (500 levels).
+python3 -c "print('seed: 1\nbake:\n  a: ' + '[' * 70 + ']' * 70)" > deep.yaml
+python3 -c "print('seed: 1\nbake:\n  a: ' + '{x: ' * 3000 + '1' + '}' * 3000)" > deeper.yaml
+for scene in deep deeper; do
+  run 2 bake $scene.yaml
+  record err.txt
+done
+# A file name that is not UTF-8 is quoted with its bytes escaped.
+run 2 bake $'scene\xff\x1b[31m.yaml'
+contains err.txt 'dusk: error: scene\xff\x1b[31m.yaml: cannot read the config file'
+python3 -c "open('err.txt', encoding='utf-8').read()" || fail "stderr is not UTF-8"
 [[ ! -e cache ]] || fail "a config error wrote to the cache"

@@ -14,3 +14,11 @@ contains err.txt "cached file $glb is missing"
 run 0 bake
 contains out.txt "cached"
 lacks err.txt "warning"
+# A manifest corrupted into bytes that are not UTF-8: the warning quotes them escaped (\xHH), so
+# stderr stays UTF-8 text.
+manifest=$(ls cache/icosphere/*.json | head -1)
+printf '{"files\xff\xfe\x1b[2J' > "$manifest"
+run 0 bake
+contains err.txt 'last read: '"'"'"files\xff'"'"
+python3 -c "open('err.txt', encoding='utf-8').read()" || fail "stderr is not UTF-8"
+contains out.txt "baked"
