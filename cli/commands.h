@@ -62,6 +62,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options);
 
 struct InfoOptions {
   std::filesystem::path file;
+  bool verify = false;  // read every pixel (or vertex) too, not only the header
   std::vector<std::string> gl;  // --gl [osmesa|egl]: describe the OpenGL context instead of a file
   CLI::Option* gl_option = nullptr;
 };

@@ -305,6 +305,10 @@ Error ConfigMap::error(std::string_view key, const std::string& message) const {
   return configError(location(key), keyPath(key), message);
 }
 
+Error ConfigMap::inputError(std::string_view key, const std::string& message) const {
+  return Error(ExitCode::kRuntime, configError(location(key), keyPath(key), message).what());
+}
+
 const YAML::Node& ConfigMap::required(std::string_view key, const std::string& expected) const {
   const YAML::Node* node = find(key);
   if (!node) throw configError(state_->where, keyPath(key), fmt::format("missing required key: expected {}", expected));

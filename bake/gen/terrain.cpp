@@ -265,21 +265,21 @@ Generator heightmapFileGenerator() {
     fs::path file = p["file"].get<std::string>();
     if (file.is_relative()) file = map.directory() / file;
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw map.error("file", fmt::format("no such file: {}", file.string()));
+    if (!fs::is_regular_file(file, ec)) throw map.inputError("file", fmt::format("no such file: {}", file.string()));
     Image img;
     try {
       img = io::readImage(file);
     } catch (const Error& e) {
-      throw map.error("file", e.what());
+      throw map.inputError("file", e.what());
     }
-    if (img.width == 0 || img.height == 0 || img.pixels.empty()) throw map.error("file", fmt::format("{} is empty", file.string()));
+    if (img.width == 0 || img.height == 0 || img.pixels.empty()) throw map.inputError("file", fmt::format("{} is empty", file.string()));
     std::string why;
     auto c = heightChannel(img, p["channel"].get<std::string>(), why);
-    if (!c) throw map.has("channel") ? map.error("channel", fmt::format("{} {}", file.string(), why)) : map.error("file", fmt::format("{} {}", file.string(), why));
+    if (!c) throw map.has("channel") ? map.inputError("channel", fmt::format("{} {}", file.string(), why)) : map.inputError("file", fmt::format("{} {}", file.string(), why));
     for (int y = 0; y < img.height; ++y) {
       for (int x = 0; x < img.width; ++x) {
         if (!std::isfinite(img.at(x, y, *c))) {
-          throw map.error("file", fmt::format("{} has a non-finite height (NaN or Inf) at ({}, {})", file.string(), x, y));
+          throw map.inputError("file", fmt::format("{} has a non-finite height (NaN or Inf) at ({}, {})", file.string(), x, y));
         }
       }
     }

@@ -91,6 +91,15 @@ Image readImage(const fs::path& path) {
   return image;
 }
 
+ImageFileInfo inspectImage(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw runtimeError(fmt::format("cannot read {}: no such file", path.string()));
+  ImageFileInfo info;
+  std::string error = plugin().inspect(path.string(), info);
+  if (!error.empty()) throw runtimeError(fmt::format("cannot read {}: {}", path.string(), error));
+  return info;
+}
+
 void writeImage(const fs::path& path, const Image& image, const ImageWriteOptions& options) {
   if (lowerExtension(path) == ".exr") {
     ExrOptions exr;

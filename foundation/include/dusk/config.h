@@ -82,6 +82,9 @@ class ConfigMap {
   void finish() const;
   // A config Error at key (its value's location) with this map's key path.
   Error error(std::string_view key, const std::string& message) const;
+  // The same message for a problem with the input file that key names (missing, unreadable,
+  // damaged, not what is asked of it): a runtime Error, exit 1, as for every unreadable input.
+  Error inputError(std::string_view key, const std::string& message) const;
 
  private:
   struct State;

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "dusk/image.h"
 
@@ -14,6 +17,19 @@ bool isExrFile(const std::filesystem::path& path);
 
 // Reads the whole first image; a runtime Error naming the file when it is missing or unreadable.
 Image readImage(const std::filesystem::path& path);
+
+// What a non-EXR image file's header says (through OpenImageIO; no pixels are read).
+struct ImageFileInfo {
+  std::string format;  // OpenImageIO's format name: "png", "tiff", "jpeg", ...
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channels;
+  std::string pixel_type;  // "uint8", "uint16", "half", "float", ...
+  int subimages = 1;
+  std::map<std::string, std::string> attributes;  // the header's metadata, as text
+};
+// A runtime Error naming the file when OpenImageIO cannot open it.
+ImageFileInfo inspectImage(const std::filesystem::path& path);
 
 struct ImageWriteOptions {
   int bits = 16;                    // EXR: 16 (half) or 32 (float); others: 8, 16 or 32 where the format allows

@@ -11,10 +11,11 @@
 #include <vector>
 
 #include "dusk/image.h"
+#include "dusk/io/image_io.h"
 
 namespace dusk::io {
 
-inline constexpr int kOiioPluginAbi = 3;
+inline constexpr int kOiioPluginAbi = 4;
 
 struct OiioPlugin {
   int abi = kOiioPluginAbi;
@@ -26,6 +27,8 @@ struct OiioPlugin {
   // file writers do not report failed writes (a full disk gave a short PNG and no error), so the
   // caller writes the bytes with checked I/O.
   std::string (*encode)(const std::string& path, const Image& image, int bits, int level, std::vector<unsigned char>& bytes);
+  // The header of the file (no pixels read).
+  std::string (*inspect)(const std::string& path, ImageFileInfo& out);
 };
 
 }  // namespace dusk::io
