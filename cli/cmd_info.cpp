@@ -77,7 +77,12 @@ int exrInfo(const GlobalOptions& global, const fs::path& path, bool verify) {
 }
 
 int imageInfo(const GlobalOptions& global, const fs::path& path, bool verify) {
-  io::ImageFileInfo info = io::inspectImage(path);
+  io::ImageFileInfo info;
+  try {
+    info = io::inspectImage(path);
+  } catch (const Error& e) {
+    throw runtimeError(fmt::format("{}: not an image, Draco (.drc) or glTF binary (.glb) file ({})", path.string(), e.what()));
+  }
   if (verify) io::readImage(path);
   if (global.json) {
     nlohmann::json out = {{"file", path.string()}, {"format", info.format}, {"bytes", fs::file_size(path)},

@@ -11,6 +11,8 @@
 #include <map>
 #include <optional>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/anchor.h>
 #include <sstream>
 
 namespace dusk {
@@ -72,6 +74,36 @@ std::string describeScalar(const YAML::Node& node) {
 
 std::string numberText(double v) { return fmt::format("{}", v); }
 
+// The number of YAML documents in text. yaml-cpp 0.7's LoadAll loops for ever, allocating, on some
+// malformed streams (a lone ","; yaml-cpp issue #1040, fixed upstream by PR #1319 in 2024, after
+// Debian 12's 0.7.0): dusk walks the documents with the event parser and stops where a document
+// makes no progress, which is an error at that place.
+size_t countDocuments(std::string_view text, const std::string& name) {
+  struct Starts : YAML::EventHandler {
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } starts;
+  std::istringstream in{std::string(text)};
+  YAML::Parser parser(in);
+  while (parser.HandleNextDocument(starts)) {
+    const auto& m = starts.marks;
+    if (m.size() >= 2 && m.back().pos <= m[m.size() - 2].pos) {
+      const size_t at = std::min(static_cast<size_t>(std::max(m.back().pos, 0)), text.size());
+      throw configError(locationAtOffset(name, text, at), "",
+                        at < text.size() ? fmt::format("invalid YAML: unexpected \"{}\"", text[at]) : "invalid YAML");
+    }
+  }
+  return starts.marks.size();
+}
+
 std::string nestingProblem() { return fmt::format("sequences and mappings nested more than {} levels deep (the limit)", kMaxConfigDepth); }
 
 // The first node nested deeper than kMaxConfigDepth, if any.
@@ -92,7 +124,9 @@ ConfigDocument parseDocument(std::string_view text, const std::string& name, con
   }
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(std::string(text));
+    const size_t count = countDocuments(text, name);
+    if (count == 1) docs.push_back(YAML::Load(std::string(text)));
+    docs.resize(std::max<size_t>(count, docs.size()));
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard (500 levels)
     throw configError(locationOf(name, e.mark), "",
                       nestingProblem());

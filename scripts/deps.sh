@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dusk needs to build and test, and only the missing ones.
 # Idempotent and silent when everything is present; runs `apt-get update` only when it installs.
+#   scripts/deps.sh [more packages]   (scripts/fuzz.sh adds clang and libFuzzer)
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config ccache git python3 python3-venv
-  libopenimageio-dev openimageio-tools
+  libopenimageio-dev openimageio-tools libpng-dev
   libopenexr-dev openexr
   libopencolorio-dev
   libglm-dev
@@ -13,6 +14,7 @@ packages=(
   libdraco-dev draco
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  "$@"
 )
 
 missing=()

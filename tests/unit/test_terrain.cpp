@@ -184,11 +184,12 @@ BakeScene sceneOf(const std::string& text, const std::filesystem::path& dir = ".
   return readBakeScene(loadConfigString(text, "scene.yaml", dir));
 }
 
-std::string sceneError(const std::string& text, const std::filesystem::path& dir = ".") {
+// A problem in the YAML is a config error (exit 2); one with the file it names is exit 1.
+std::string sceneError(const std::string& text, const std::filesystem::path& dir = ".", ExitCode code = ExitCode::kUsage) {
   try {
     sceneOf(text, dir);
   } catch (const Error& e) {
-    EXPECT_EQ(e.exitCode(), ExitCode::kUsage);
+    EXPECT_EQ(e.exitCode(), code);
     return e.what();
   }
   return "no error";
@@ -231,7 +232,7 @@ TEST(HeightmapFile, ImportsScalesAndValidates) {
   EXPECT_NEAR(h.at(7, 3), 50.0f, 1e-3f);
   EXPECT_NEAR(h.at(1, 0), 50.0f / 31.0f, 2e-3f);
 
-  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: missing.png}\n", dir.path()), HasSubstr("bake.h.file: no such file"));
+  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: missing.png}\n", dir.path(), ExitCode::kRuntime), HasSubstr("bake.h.file: no such file"));
   Image rgb = png;
   rgb.channels = {"R", "G", "B"};
   rgb.width = 4;
@@ -239,12 +240,12 @@ TEST(HeightmapFile, ImportsScalesAndValidates) {
   rgb.pixels.assign(24, 0.5f);
   rgb.channels = {"X", "Z", "W"};
   io::writeExr(dir / "multi.exr", rgb);
-  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: multi.exr}\n", dir.path()), HasSubstr("choose one with `channel`"));
+  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: multi.exr}\n", dir.path(), ExitCode::kRuntime), HasSubstr("choose one with `channel`"));
   EXPECT_EQ(sceneError("bake:\n  h: {generator: heightmap_file, file: multi.exr, channel: Z}\n", dir.path()), "no error");
   Image bad = png;
   bad.pixels[5] = std::numeric_limits<float>::quiet_NaN();
   io::writeExr(dir / "nan.exr", bad);
-  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: nan.exr}\n", dir.path()), HasSubstr("non-finite height (NaN or Inf) at (5, 0)"));
+  EXPECT_THAT(sceneError("bake:\n  h: {generator: heightmap_file, file: nan.exr}\n", dir.path(), ExitCode::kRuntime), HasSubstr("non-finite height (NaN or Inf) at (5, 0)"));
   // The recipe holds the content, not the path: the same bytes elsewhere are the same asset.
   std::filesystem::copy_file(dir / "h.png", dir / "copy.png");
   BakeScene c = sceneOf("bake:\n  h: {generator: heightmap_file, file: copy.png, height_scale: 50, texel_size: 3}\n", dir.path());

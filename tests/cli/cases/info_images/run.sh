@@ -38,4 +38,4 @@ run 1 info cut.png --verify
 lacks err.txt "libpng"
 echo "not an image" > note.txt
 run 1 info note.txt
-contains err.txt "cannot read note.txt:"
+contains err.txt "note.txt: not an image, Draco (.drc) or glTF binary (.glb) file"

@@ -4,7 +4,7 @@ run 1 info missing.exr
 contains err.txt "missing.exr"
 echo "hello" > text.exr
 run 1 info text.exr
-contains err.txt "text.exr: not an OpenEXR, Draco (.drc) or glTF binary (.glb) file"
+contains err.txt "text.exr: not an image, Draco (.drc) or glTF binary (.glb) file"
 printf 'DRACO\x02\x02garbage' > bad.drc
 run 1 info bad.drc
 contains err.txt "bad.drc"

@@ -1,0 +1,5 @@
+seed: 1
+bake:
+  sky:
+    generator: icosphere
+    level: eight

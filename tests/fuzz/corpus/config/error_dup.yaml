@@ -1,0 +1,3 @@
+bake:
+  sky: {generator: icosphere}
+  sky: {generator: icosphere}

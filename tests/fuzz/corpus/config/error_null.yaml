@@ -1,0 +1,5 @@
+bake:
+  sky:
+    generator: icosphere
+    level:
+    glb: draco

@@ -1,0 +1,4 @@
+bake:
+  sky: {generator: icosphere, level: 1}
+render:
+  frames: 0

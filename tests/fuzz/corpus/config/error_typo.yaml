@@ -1,0 +1,4 @@
+bake:
+  sky:
+    generator: icosphere
+    levle: 3

@@ -1,0 +1,2 @@
+bake:
+  sky: {generator: "ÿ"}
