@@ -24,6 +24,7 @@ include(DuskModule)
 
 add_subdirectory(foundation)
 add_subdirectory(astro)
+add_subdirectory(atmosphere)
 add_subdirectory(diff)
 add_subdirectory(bake)
 if(DUSK_BUILD_RENDER)

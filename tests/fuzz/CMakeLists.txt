@@ -28,4 +28,9 @@ endif()
 foreach(name exr png glb draco)
   target_link_libraries(dusk_fuzz_${name} PRIVATE dusk_io)
 endforeach()
+if(NOT DUSK_FUZZ)
+  # Under --sanitize, the leak of OpenImageIO's PNG reader (tests/sanitize/lsan.supp) is matched by
+  # a frame that LeakSanitizer's fast unwinder does not reach through libstdc++: unwind fully here.
+  set_tests_properties(fuzz.png PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
 target_link_libraries(dusk_fuzz_frames PRIVATE dusk_foundation)

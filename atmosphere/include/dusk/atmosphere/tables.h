@@ -1,0 +1,59 @@
+// The atmosphere's precomputed tables (Hillaire 2020's set, with Bruneton 2017's parametrisation of
+// the transmittance), as the `atmosphere` generator bakes them and the renderer samples them:
+//
+// - transmittance, 256x64: the transmittance from a point at radius r along direction mu to the
+//   top of the atmosphere, for rays above the horizon. u follows the distance to the top between
+//   its extremes, v the distance to the horizon (Bruneton 2017, "GetTransmittanceTextureUvFromRMu"),
+//   which puts texels where the transmittance changes fastest: at the horizon and near the ground.
+// - multiple scattering, 32x32: Hillaire's Psi_ms, the light scattered two or more times that
+//   reaches a point, per unit solar irradiance and unit scattering coefficient, assuming isotropic
+//   phase for the higher orders (the paper's section 5.5); u = mu_s * 0.5 + 0.5 (the sun's zenith
+//   cosine), v = altitude / atmosphere height. The series of orders 2..inf is summed in closed
+//   form, L_2 / (1 - f_ms).
+//
+// Texels are sampled at their centres (Bruneton's GetTextureCoordFromUnitRange); values are RGB
+// floats, per unit solar irradiance.
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "dusk/atmosphere/model.h"
+
+namespace dusk::atmosphere {
+
+// A table of RGB floats, row-major, row 0 at v = 0; bilinear sampling clamped to the edges.
+struct Table {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec3> texels;
+  glm::vec3 at(int x, int y) const { return texels[static_cast<size_t>(y) * width + x]; }
+  glm::vec3 sample(glm::dvec2 uv) const;
+};
+
+// Unit range [0, 1] <-> texture coordinates of texel centres (and back) for a size of n texels.
+double textureCoordFromUnitRange(double x, int n);
+double unitRangeFromTextureCoord(double u, int n);
+
+inline constexpr int kTransmittanceWidth = 256;
+inline constexpr int kTransmittanceHeight = 64;
+inline constexpr int kMultipleScatteringSize = 32;
+
+glm::dvec2 transmittanceUv(const Parameters& p, double r, double mu);
+void transmittanceRMu(const Parameters& p, glm::dvec2 uv, double& r, double& mu);
+
+// Computed over `jobs` threads; the result does not depend on `jobs`.
+Table computeTransmittance(const Parameters& p, int jobs, int width = kTransmittanceWidth, int height = kTransmittanceHeight);
+// The table's transmittance to the top of the atmosphere from (r, mu), mu above the horizon.
+glm::dvec3 transmittanceToTop(const Parameters& p, const Table& transmittance, double r, double mu);
+// The transmittance to the sun from (r, mu_s): the table's, times the fraction of the sun's disc
+// above the horizon (Bruneton's smooth step over the disc's angular size).
+glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, double r, double mu_s);
+
+// Hillaire's Psi_ms table; `directions` on the sphere (a square number) and `steps` per ray.
+Table computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size = kMultipleScatteringSize,
+                                int directions = 64, int steps = 20);
+glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s);
+
+}  // namespace dusk::atmosphere

@@ -1,0 +1,157 @@
+// The atmosphere's tables (tables.h). Transmittance: E. Bruneton, "Precomputed Atmospheric
+// Scattering: a New Implementation" (2017), functions.glsl: GetTransmittanceTextureUvFromRMu and its
+// inverse, GetTransmittanceToSun. Multiple scattering: S. Hillaire, "A Scalable and Production Ready
+// Sky and Atmosphere Rendering Technique", EGSR 2020, section 5.5 (eq. 5-9): the second order L_2
+// and the transfer f_ms from 64 directions around each point, Psi_ms = L_2 / (1 - f_ms).
+#include "dusk/atmosphere/tables.h"
+
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dusk/parallel.h"
+
+namespace dusk::atmosphere {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Points on the ground sit this far above it, so their rays start inside the atmosphere (Hillaire's
+// PLANET_RADIUS_OFFSET).
+constexpr double kGroundOffset = 10.0;
+
+double safeSqrt(double x) { return std::sqrt(std::max(x, 0.0)); }
+
+double smoothstep(double a, double b, double x) {
+  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+glm::vec3 Table::sample(glm::dvec2 uv) const {
+  const double x = std::clamp(uv.x * width - 0.5, 0.0, width - 1.0);
+  const double y = std::clamp(uv.y * height - 0.5, 0.0, height - 1.0);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  const glm::vec3 a = at(x0, y0) * (1.0f - fx) + at(x1, y0) * fx;
+  const glm::vec3 b = at(x0, y1) * (1.0f - fx) + at(x1, y1) * fx;
+  return a * (1.0f - fy) + b * fy;
+}
+
+double textureCoordFromUnitRange(double x, int n) { return 0.5 / n + x * (1.0 - 1.0 / n); }
+double unitRangeFromTextureCoord(double u, int n) { return (u - 0.5 / n) / (1.0 - 1.0 / n); }
+
+glm::dvec2 transmittanceUv(const Parameters& p, double r, double mu) {
+  const double big_h = std::sqrt(p.top_radius * p.top_radius - p.bottom_radius * p.bottom_radius);
+  const double rho = safeSqrt(r * r - p.bottom_radius * p.bottom_radius);
+  const double d = distanceToTop(p, r, mu);
+  const double d_min = p.top_radius - r, d_max = rho + big_h;
+  const double x_mu = d_max > d_min ? (d - d_min) / (d_max - d_min) : 0.0;
+  return {textureCoordFromUnitRange(x_mu, kTransmittanceWidth), textureCoordFromUnitRange(rho / big_h, kTransmittanceHeight)};
+}
+
+void transmittanceRMu(const Parameters& p, glm::dvec2 uv, double& r, double& mu) {
+  const double x_mu = unitRangeFromTextureCoord(uv.x, kTransmittanceWidth);
+  const double x_r = unitRangeFromTextureCoord(uv.y, kTransmittanceHeight);
+  const double big_h = std::sqrt(p.top_radius * p.top_radius - p.bottom_radius * p.bottom_radius);
+  const double rho = big_h * x_r;
+  r = std::sqrt(rho * rho + p.bottom_radius * p.bottom_radius);
+  const double d_min = p.top_radius - r, d_max = rho + big_h;
+  const double d = d_min + x_mu * (d_max - d_min);
+  mu = d == 0.0 ? 1.0 : std::clamp((big_h * big_h - rho * rho - d * d) / (2.0 * r * d), -1.0, 1.0);
+}
+
+Table computeTransmittance(const Parameters& p, int jobs, int width, int height) {
+  Table t{width, height, std::vector<glm::vec3>(static_cast<size_t>(width) * height)};
+  parallelFor(static_cast<size_t>(height), jobs, [&](size_t yi) {
+    const int y = static_cast<int>(yi);
+    for (int x = 0; x < width; ++x) {
+      double r = 0, mu = 0;
+      transmittanceRMu(p, {(x + 0.5) / width, (y + 0.5) / height}, r, mu);
+      t.texels[static_cast<size_t>(y) * width + x] = glm::vec3(transmittanceToTop(p, r, mu));
+    }
+  });
+  return t;
+}
+
+glm::dvec3 transmittanceToTop(const Parameters& p, const Table& transmittance, double r, double mu) {
+  return glm::dvec3(transmittance.sample(transmittanceUv(p, r, mu)));
+}
+
+glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, double r, double mu_s) {
+  const double sin_h = p.bottom_radius / r;
+  const double cos_h = -safeSqrt(1.0 - sin_h * sin_h);
+  const double visible = smoothstep(-sin_h * p.sun_angular_radius, sin_h * p.sun_angular_radius, mu_s - cos_h);
+  if (visible <= 0.0) return glm::dvec3(0.0);
+  return transmittanceToTop(p, transmittance, r, std::max(mu_s, cos_h)) * visible;
+}
+
+Table computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size, int directions, int steps) {
+  Table out{size, size, std::vector<glm::vec3>(static_cast<size_t>(size) * size)};
+  const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(directions))));
+  parallelFor(static_cast<size_t>(size), jobs, [&](size_t row) {
+    const int yi = static_cast<int>(row);
+    const double v = unitRangeFromTextureCoord((yi + 0.5) / size, size);
+    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
+    for (int xi = 0; xi < size; ++xi) {
+      const double mu_s = std::clamp(unitRangeFromTextureCoord((xi + 0.5) / size, size) * 2.0 - 1.0, -1.0, 1.0);
+      const glm::dvec3 origin(0.0, r, 0.0);
+      const glm::dvec3 sun(safeSqrt(1.0 - mu_s * mu_s), mu_s, 0.0);
+      glm::dvec3 l2(0.0), f_ms(0.0);
+      // Directions stratified uniformly over the sphere (cos theta and phi on a side x side grid).
+      for (int i = 0; i < side; ++i) {
+        for (int j = 0; j < side; ++j) {
+          const double cos_theta = 1.0 - 2.0 * (j + 0.5) / side;
+          const double phi = 2.0 * kPi * (i + 0.5) / side;
+          const double sin_theta = safeSqrt(1.0 - cos_theta * cos_theta);
+          const glm::dvec3 w(sin_theta * std::cos(phi), cos_theta, sin_theta * std::sin(phi));
+          const double mu = cos_theta;
+          const bool ground = rayHitsGround(p, r, mu);
+          const double t_max = ground ? distanceToBottom(p, r, mu) : distanceToTop(p, r, mu);
+          const double dt = t_max / steps;
+          glm::dvec3 throughput(1.0), l(0.0), f(0.0);
+          for (int k = 0; k < steps; ++k) {
+            const glm::dvec3 y = origin + w * ((k + 0.5) * dt);
+            const double r_y = glm::length(y);
+            const double h = r_y - p.bottom_radius;
+            const glm::dvec3 sigma_s = p.rayleigh_scattering * rayleighDensity(p, h) + glm::dvec3(p.mie_scattering * mieDensity(p, h));
+            const glm::dvec3 sigma_t = glm::max(extinction(p, h), glm::dvec3(1e-30));
+            const glm::dvec3 step_t = glm::exp(-sigma_t * dt);
+            const glm::dvec3 sun_t = transmittanceToSun(p, transmittance, r_y, glm::dot(y, sun) / r_y);
+            // Each term integrated over the step against the step's own extinction (Hillaire's
+            // energy-conserving integration): integral of T sigma over the step = sigma (1 - T_step) / sigma_t.
+            l += throughput * sun_t * sigma_s * kIsotropicPhase * (1.0 - step_t) / sigma_t;
+            f += throughput * sigma_s * (1.0 - step_t) / sigma_t;
+            throughput *= step_t;
+          }
+          if (ground) {
+            const glm::dvec3 y = origin + w * t_max;
+            const glm::dvec3 n = glm::normalize(y);
+            const double mu_s_ground = glm::dot(n, sun);
+            l += throughput * transmittanceToSun(p, transmittance, p.bottom_radius, mu_s_ground) * std::max(mu_s_ground, 0.0) *
+                 p.ground_albedo / kPi;
+          }
+          l2 += l;
+          f_ms += f;
+        }
+      }
+      const double n = static_cast<double>(side) * side;
+      l2 /= n;
+      f_ms /= n;
+      out.texels[static_cast<size_t>(yi) * size + xi] = glm::vec3(l2 / (1.0 - f_ms));
+    }
+  });
+  return out;
+}
+
+glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s) {
+  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
+  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
+  return glm::dvec3(ms.sample({textureCoordFromUnitRange(u, ms.width), textureCoordFromUnitRange(v, ms.height)}));
+}
+
+}  // namespace dusk::atmosphere

@@ -1,0 +1,119 @@
+// The atmosphere model and its tables against closed forms and direct integration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dusk/atmosphere/model.h"
+#include "dusk/atmosphere/tables.h"
+
+namespace dusk::atmosphere {
+namespace {
+
+// Only one constituent, so that its zenith optical depth has a closed form.
+Parameters only(const char* which) {
+  Parameters p;
+  if (std::string(which) != "rayleigh") p.rayleigh_scattering = glm::dvec3(0.0);
+  if (std::string(which) != "mie") p.mie_scattering = p.mie_extinction = 0.0;
+  if (std::string(which) != "ozone") p.ozone_absorption = glm::dvec3(0.0);
+  return p;
+}
+
+void expectRelative(double value, double expected, double tolerance, const char* what) {
+  EXPECT_NEAR(value / expected, 1.0, tolerance) << what << ": " << value << " vs " << expected;
+}
+
+// Zenith optical depth from the ground: an exponential profile of scale height H up to the top
+// (100 km) gives beta H (1 - exp(-100 km / H)); the ozone tent, 10-25-40 km, gives beta 15 km.
+TEST(Atmosphere, ZenithOpticalDepthsEqualTheirClosedForms) {
+  const double top = 100e3;
+  Parameters r = only("rayleigh");
+  glm::dvec3 d = opticalDepth(r, r.bottom_radius, 1.0, top);
+  for (int c = 0; c < 3; ++c) expectRelative(d[c], r.rayleigh_scattering[c] * 8000.0 * (1.0 - std::exp(-top / 8000.0)), 1e-3, "rayleigh");
+  Parameters m = only("mie");
+  d = opticalDepth(m, m.bottom_radius, 1.0, top);
+  expectRelative(d.x, 4.440e-6 * 1200.0 * (1.0 - std::exp(-top / 1200.0)), 1e-3, "mie");
+  Parameters o = only("ozone");
+  d = opticalDepth(o, o.bottom_radius, 1.0, top);
+  for (int c = 0; c < 3; ++c) expectRelative(d[c], o.ozone_absorption[c] * 15e3, 1e-3, "ozone");
+  // From 5 km up, the Rayleigh column is exp(-5/8) of the ground's.
+  d = opticalDepth(r, r.bottom_radius + 5e3, 1.0, top - 5e3);
+  expectRelative(d.x, 5.802e-6 * 8000.0 * (std::exp(-5.0 / 8.0) - std::exp(-top / 8000.0)), 1e-3, "rayleigh from 5 km");
+}
+
+TEST(Atmosphere, RayGeometry) {
+  Parameters p;
+  EXPECT_NEAR(distanceToTop(p, p.bottom_radius, 1.0), 100e3, 1e-6);
+  EXPECT_NEAR(distanceToTop(p, p.bottom_radius, 0.0), std::sqrt(6460e3 * 6460e3 - 6360e3 * 6360e3), 1e-3);
+  EXPECT_FALSE(rayHitsGround(p, p.bottom_radius + 1000.0, 0.0));
+  EXPECT_TRUE(rayHitsGround(p, p.bottom_radius + 1000.0, -0.5));
+  EXPECT_NEAR(distanceToBottom(p, p.bottom_radius + 1000.0, -1.0), 1000.0, 1e-6);
+}
+
+TEST(Atmosphere, PhaseFunctionsIntegrateToOne) {
+  for (double g : {0.0, 0.5, 0.8}) {
+    double sum = 0.0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+      const double nu = -1.0 + 2.0 * (i + 0.5) / n;
+      sum += (g == 0.0 ? rayleighPhase(nu) : miePhase(g, nu)) * 2.0 * 3.14159265358979323846 * (2.0 / n);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-3) << "g " << g;
+  }
+}
+
+TEST(AtmosphereTables, TransmittanceMappingRoundTrips) {
+  Parameters p;
+  for (double h : {0.0, 500.0, 5e3, 30e3, 99e3}) {
+    const double r = p.bottom_radius + h;
+    const double horizon = -std::sqrt(std::max(0.0, 1.0 - (p.bottom_radius / r) * (p.bottom_radius / r)));
+    for (double mu : {1.0, 0.5, 0.1, 0.0, horizon + 1e-3}) {
+      if (mu < horizon) continue;
+      double r2 = 0, mu2 = 0;
+      transmittanceRMu(p, transmittanceUv(p, r, mu), r2, mu2);
+      EXPECT_NEAR(r2, r, 1e-3 * std::max(1.0, h)) << h << " " << mu;
+      EXPECT_NEAR(mu2, mu, 1e-6) << h << " " << mu;
+    }
+  }
+}
+
+TEST(AtmosphereTables, TransmittanceTableMatchesDirectIntegration) {
+  Parameters p;
+  Table t = computeTransmittance(p, 2);
+  ASSERT_EQ(t.width, 256);
+  ASSERT_EQ(t.height, 64);
+  double worst = 0.0;
+  for (double h : {0.0, 1000.0, 8000.0, 40e3}) {
+    for (double mu : {1.0, 0.7, 0.3, 0.1, 0.03}) {
+      const double r = p.bottom_radius + h;
+      const glm::dvec3 direct = transmittanceToTop(p, r, mu);
+      const glm::dvec3 table = transmittanceToTop(p, t, r, mu);
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(table[c] / direct[c] - 1.0));
+    }
+  }
+  EXPECT_LT(worst, 0.005);
+  // The sun below the horizon is in the Earth's shadow; at the zenith it is dimmed only a little.
+  EXPECT_EQ(transmittanceToSun(p, t, p.bottom_radius, -0.2), glm::dvec3(0.0));
+  EXPECT_GT(transmittanceToSun(p, t, p.bottom_radius, 1.0).x, 0.9);
+}
+
+TEST(AtmosphereTables, MultipleScatteringIsPositiveAndFollowsTheSun) {
+  Parameters p;
+  Table t = computeTransmittance(p, 2);
+  Table ms = computeMultipleScattering(p, t, 2);
+  for (const glm::vec3& v : ms.texels) {
+    for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(v[c]) && v[c] >= 0.0f);
+  }
+  const glm::dvec3 noon = multipleScattering(p, ms, p.bottom_radius, 1.0);
+  const glm::dvec3 night = multipleScattering(p, ms, p.bottom_radius, -0.6);
+  EXPECT_GT(noon.z, 10.0 * night.z + 1e-12);
+  EXPECT_GT(noon.z, noon.x);  // Rayleigh: blue scattered most
+  Parameters dark = p;
+  dark.ground_albedo = 0.0;
+  Table ms_dark = computeMultipleScattering(dark, t, 2);
+  EXPECT_LT(multipleScattering(dark, ms_dark, p.bottom_radius, 1.0).x, noon.x);  // the ground's light adds
+  // Independent of the thread count.
+  EXPECT_EQ(computeMultipleScattering(p, t, 1).texels, ms.texels);
+}
+
+}  // namespace
+}  // namespace dusk::atmosphere
