@@ -67,7 +67,10 @@ nlohmann::json readField(const ConfigMap& map, const FieldSpec& f, const nlohman
 
 nlohmann::json readFields(const ConfigMap& map, const std::vector<FieldSpec>& fields) {
   nlohmann::json out = nlohmann::json::object();
-  for (const FieldSpec& f : fields) out[f.key] = readField(map, f, f.fallback);
+  for (const FieldSpec& f : fields) {
+    if (f.optional && !map.has(f.key)) continue;  // absent: not in the recipe (decode keeps the struct's nullopt)
+    out[f.key] = readField(map, f, f.fallback);
+  }
   return out;
 }
 

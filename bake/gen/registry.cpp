@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "dusk/gen/atmosphere.h"
 #include "dusk/gen/cloud_volume.h"
 #include "dusk/gen/icosphere.h"
 #include "dusk/gen/materials.h"
@@ -16,7 +17,7 @@ const std::vector<Generator>& generators() {
   static const std::vector<Generator> kAll = {icosphereGenerator(),        starFieldGenerator(),    cloudVolumeGenerator(),
                                                     islandHeightmapGenerator(), heightmapFileGenerator(), terrainMeshGenerator(), normalMapGenerator(),
                                                     skyGradientGenerator(), terrainMaterialsGenerator(), grassBladesGenerator(),
-                                                    waterNormalsGenerator()};
+                                                    waterNormalsGenerator(), atmosphereGenerator()};
   return kAll;
 }
 

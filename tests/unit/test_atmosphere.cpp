@@ -5,6 +5,7 @@
 
 #include "dusk/atmosphere/model.h"
 #include "dusk/atmosphere/tables.h"
+#include "dusk/gen/atmosphere.h"
 
 namespace dusk::atmosphere {
 namespace {
@@ -117,3 +118,37 @@ TEST(AtmosphereTables, MultipleScatteringIsPositiveAndFollowsTheSun) {
 
 }  // namespace
 }  // namespace dusk::atmosphere
+
+namespace dusk::gen {
+namespace {
+
+// The aerosols from a preset or a visibility: the green channel's total extinction at the ground
+// gives back the visibility through the meteorological optical range, ln(20) / beta.
+TEST(AtmosphereGenerator, VisibilityAndPresetsSetTheAerosols) {
+  auto visibility = [](const atmosphere::Parameters& p) { return std::log(20.0) / (p.rayleigh_scattering.y + p.mie_extinction) / 1e3; };
+  AtmosphereRecipe r;
+  atmosphere::Parameters clear = atmosphereParameters(r);
+  EXPECT_DOUBLE_EQ(clear.mie_extinction, 4.440e-6);
+  EXPECT_DOUBLE_EQ(clear.mie_scattering, 3.996e-6);
+  EXPECT_NEAR(visibility(clear), 166.4, 0.1);
+  r.preset = "hazy";
+  EXPECT_NEAR(visibility(atmosphereParameters(r)), 20.0, 1e-9);
+  EXPECT_NEAR(atmosphereParameters(r).mie_scattering / atmosphereParameters(r).mie_extinction, 0.9, 1e-12);
+  r.preset = "polluted";
+  EXPECT_NEAR(visibility(atmosphereParameters(r)), 5.0, 1e-9);
+  r.visibility = 50.0;
+  EXPECT_NEAR(visibility(atmosphereParameters(r)), 50.0, 1e-9);
+  EXPECT_NEAR(atmosphereParameters(r).mie_scattering / atmosphereParameters(r).mie_extinction, 0.8, 1e-12);  // the preset's albedo
+  // Users' units: km and 1/Mm.
+  AtmosphereRecipe units;
+  units.bottom_radius = 6371.0;
+  units.rayleigh_scattering = {1.0, 2.0, 3.0};
+  units.sun_angular_radius = 0.5;
+  const atmosphere::Parameters u = atmosphereParameters(units);
+  EXPECT_DOUBLE_EQ(u.bottom_radius, 6371e3);
+  EXPECT_DOUBLE_EQ(u.rayleigh_scattering.z, 3e-6);
+  EXPECT_NEAR(u.sun_angular_radius, 0.5 * 3.14159265358979323846 / 180.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace dusk::gen

@@ -188,6 +188,7 @@ TEST(Schema, SpellingOutEveryGeneratorDefaultGivesTheSameRecipe) {
     };
     std::string spelled, given;
     for (const FieldSpec& f : g.params) {
+      if (f.optional) continue;  // no default to spell out (absent: the feature is off)
       const std::string line = f.key + ": " + (f.fallback.is_null() ? std::string("x") : text(f.fallback)) + "\n";
       spelled += line;
       if (f.fallback.is_null()) given += line;

@@ -1,0 +1,139 @@
+#include "dusk/gen/atmosphere.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "dusk/atmosphere/tables.h"
+#include "dusk/io/exr_io.h"
+#include "dusk/schema.h"
+
+namespace dusk::gen {
+namespace {
+
+constexpr double kPerMm = 1e-6;  // 1/Mm in 1/m
+constexpr double kKm = 1e3;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Aerosol {
+  double extinction;  // 1/Mm at the ground
+  double albedo;      // single-scattering albedo
+};
+
+Aerosol presetAerosol(const std::string& preset, double rayleigh_green) {
+  auto fromVisibility = [&](double km) { return std::log(20.0) / (km * kKm) / kPerMm - rayleigh_green; };
+  if (preset == "hazy") return {fromVisibility(20.0), 0.9};
+  if (preset == "polluted") return {fromVisibility(5.0), 0.8};
+  return {4.440, 3.996 / 4.440};
+}
+
+const Schema<AtmosphereRecipe>& atmosphereSchema() {
+  using R = AtmosphereRecipe;
+  static const Schema<R> schema =
+      Schema<R>()
+          .choice("preset", &R::preset, {"clear", "hazy", "polluted"}, "the aerosols: clear (Earth, 166 km visibility), hazy (20 km), polluted (5 km, absorbing)")
+          .number("visibility", &R::visibility, 0.5, 1000.0, "km", "meteorological optical range (5% contrast at 550 nm), setting the aerosols' extinction at the ground; overrides the preset's")
+          .optional()
+          .number("bottom_radius", &R::bottom_radius, 1000.0, 100000.0, "km", "the planet's radius (the ground)")
+          .number("top_radius", &R::top_radius, 1000.0, 110000.0, "km", "the radius where the atmosphere ends")
+          .numbers("rayleigh_scattering", &R::rayleigh_scattering, 0.0, 1000.0, "1/Mm", "air molecules' scattering at the ground (R, G, B: 680, 550, 440 nm)")
+          .number("rayleigh_scale_height", &R::rayleigh_scale_height, 0.1, 100.0, "km", "air density exp(-h / H)")
+          .number("mie_scattering", &R::mie_scattering, 0.0, 10000.0, "1/Mm", "aerosols' scattering at the ground; default: the preset's (or visibility's)")
+          .optional()
+          .number("mie_extinction", &R::mie_extinction, 0.0, 10000.0, "1/Mm", "aerosols' extinction (scattering + absorption) at the ground; default: the preset's")
+          .optional()
+          .number("mie_scale_height", &R::mie_scale_height, 0.05, 100.0, "km", "aerosol density exp(-h / H)")
+          .number("mie_g", &R::mie_g, -0.999, 0.999, "", "Cornette-Shanks asymmetry of the aerosols' phase function")
+          .numbers("ozone_absorption", &R::ozone_absorption, 0.0, 100.0, "1/Mm", "ozone's absorption at the peak of its layer (R, G, B)")
+          .number("ozone_bottom", &R::ozone_bottom, 0.0, 1000.0, "km", "the ozone layer's tent starts here (density 0) ...")
+          .number("ozone_peak", &R::ozone_peak, 0.0, 1000.0, "km", "... peaks here (1) ...")
+          .number("ozone_top", &R::ozone_top, 0.0, 1000.0, "km", "... and ends here (0)")
+          .number("ground_albedo", &R::ground_albedo, 0.0, 1.0, "", "Lambertian albedo of the ground under the atmosphere")
+          .number("sun_angular_radius", &R::sun_angular_radius, 0.01, 5.0, "degrees", "the sun's apparent radius (0.2678: the Earth's sun)");
+  return schema;
+}
+
+Image tableImage(const atmosphere::Table& t) {
+  Image img;
+  img.width = t.width;
+  img.height = t.height;
+  img.channels = {"R", "G", "B"};
+  img.pixels.reserve(img.pixelCount() * 3);
+  for (const glm::vec3& v : t.texels) img.pixels.insert(img.pixels.end(), {v.x, v.y, v.z});
+  return img;
+}
+
+}  // namespace
+
+atmosphere::Parameters atmosphereParameters(const AtmosphereRecipe& r) {
+  atmosphere::Parameters p;
+  p.bottom_radius = r.bottom_radius * kKm;
+  p.top_radius = r.top_radius * kKm;
+  p.rayleigh_scattering = r.rayleigh_scattering * kPerMm;
+  p.rayleigh_scale_height = r.rayleigh_scale_height * kKm;
+  Aerosol a = presetAerosol(r.preset, r.rayleigh_scattering.y);
+  if (r.visibility) a.extinction = std::log(20.0) / (*r.visibility * kKm) / kPerMm - r.rayleigh_scattering.y;
+  const double extinction = r.mie_extinction.value_or(a.extinction);
+  p.mie_extinction = extinction * kPerMm;
+  p.mie_scattering = r.mie_scattering.value_or(a.albedo * extinction) * kPerMm;
+  p.mie_scale_height = r.mie_scale_height * kKm;
+  p.mie_g = r.mie_g;
+  p.ozone_absorption = r.ozone_absorption * kPerMm;
+  p.ozone_bottom = r.ozone_bottom * kKm;
+  p.ozone_peak = r.ozone_peak * kKm;
+  p.ozone_top = r.ozone_top * kKm;
+  p.ground_albedo = r.ground_albedo;
+  p.sun_angular_radius = r.sun_angular_radius * kPi / 180.0;
+  return p;
+}
+
+Generator atmosphereGenerator() {
+  Generator g;
+  g.name = "atmosphere";
+  g.version = 1;
+  g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64 and multiple scattering 32x32, float RGB EXR per unit solar irradiance.";
+  g.params = atmosphereSchema().specs();
+  g.outputs = [](const Params&) { return std::vector<std::string>{"transmittance.exr", "multiple_scattering.exr"}; };
+  g.check = [](const ConfigMap& map, Params& p, Params&) {
+    const AtmosphereRecipe r = atmosphereSchema().decode(p);
+    if (r.top_radius <= r.bottom_radius + 1.0) {
+      throw map.error("top_radius", fmt::format("{} km must be above bottom_radius {} km by at least 1 km", r.top_radius, r.bottom_radius));
+    }
+    if (!(r.ozone_bottom < r.ozone_peak && r.ozone_peak < r.ozone_top)) {
+      throw map.error("ozone_peak", fmt::format("the ozone tent needs ozone_bottom < ozone_peak < ozone_top (got {}, {}, {} km)",
+                                                r.ozone_bottom, r.ozone_peak, r.ozone_top));
+    }
+    if (r.visibility && (r.mie_extinction || r.mie_scattering)) {
+      throw map.error("visibility", "give either visibility or the Mie coefficients (mie_extinction, mie_scattering), not both");
+    }
+    if (r.visibility && std::log(20.0) / (*r.visibility * kKm) / kPerMm <= r.rayleigh_scattering.y) {
+      throw map.error("visibility", fmt::format("{} km is beyond what air alone allows ({:.0f} km with rayleigh_scattering's green {} /Mm)",
+                                                *r.visibility, std::log(20.0) / (r.rayleigh_scattering.y * kPerMm) / kKm, r.rayleigh_scattering.y));
+    }
+    const atmosphere::Parameters m = atmosphereParameters(r);
+    if (m.mie_scattering > m.mie_extinction * (1.0 + 1e-12)) {
+      throw map.error(r.mie_scattering ? "mie_scattering" : "mie_extinction",
+                      fmt::format("Mie scattering {:.4g}/Mm exceeds the extinction {:.4g}/Mm (extinction = scattering + absorption)",
+                                  m.mie_scattering / kPerMm, m.mie_extinction / kPerMm));
+    }
+  };
+  g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
+    const atmosphere::Parameters p = atmosphereParameters(atmosphereSchema().decode(j));
+    const atmosphere::Table transmittance = atmosphere::computeTransmittance(p, ctx.jobs);
+    const atmosphere::Table ms = atmosphere::computeMultipleScattering(p, transmittance, ctx.jobs);
+    Image t = tableImage(transmittance);
+    t.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("transmittance")},
+                    {"u", std::string("distance to the top of the atmosphere, Bruneton 2017")},
+                    {"v", std::string("distance to the horizon, Bruneton 2017")}};
+    io::writeExrDirect(sink.file("transmittance.exr"), t);
+    Image m = tableImage(ms);
+    m.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("multiple_scattering")},
+                    {"u", std::string("sun zenith cosine * 0.5 + 0.5")}, {"v", std::string("altitude / atmosphere height")},
+                    {"units", std::string("per unit solar irradiance and unit scattering coefficient (Hillaire 2020 Psi_ms)")}};
+    io::writeExrDirect(sink.file("multiple_scattering.exr"), m);
+  };
+  g.exportName = [](const Params& p) { return fmt::format("atmosphere_{}", p["preset"].get<std::string>()); };
+  return g;
+}
+
+}  // namespace dusk::gen
