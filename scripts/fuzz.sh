@@ -5,6 +5,7 @@
 # a timeout or an out-of-memory input: the input is kept in build-fuzz/findings/TARGET/; add it to
 # tests/fuzz/regressions/TARGET/ with the fix (ctest replays those on every build).
 #   scripts/fuzz.sh [SECONDS per target, default 60] [TARGET...]
+# env FUZZ_SEED: libFuzzer's seed (default 1, so a CI run is repeatable; 0 picks a random one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -30,7 +31,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   log="$build/fuzz-$t.log"
   set +e
-  "$build/tests/fuzz/dusk_fuzz_$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 \
+  "$build/tests/fuzz/dusk_fuzz_$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -seed="${FUZZ_SEED:-1}" \
     -rss_limit_mb=2560 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1
   rc=$?
   set -e

@@ -261,6 +261,19 @@ std::vector<ExrPart> readExrParts(const std::filesystem::path& path) {
   requireExr(path);
   try {
     Imf::MultiPartInputFile in(path.c_str());
+    // The parts together within the one-image limit, checked before any pixel is allocated.
+    long long total = 0;
+    for (int i = 0; i < in.parts(); ++i) {
+      const Imath::Box2i dw = in.header(i).dataWindow();
+      long long channels = 0;
+      for (auto c = in.header(i).channels().begin(); c != in.header(i).channels().end(); ++c) ++channels;
+      const long long w = std::max(0LL, static_cast<long long>(dw.max.x) - dw.min.x + 1);
+      const long long h = std::max(0LL, static_cast<long long>(dw.max.y) - dw.min.y + 1);
+      total += w * h * std::max(1LL, channels);
+      if (total > kMaxImageValues) {
+        throw std::runtime_error(fmt::format("its {} parts hold more than dusk reads in one file ({} values)", in.parts(), kMaxImageValues));
+      }
+    }
     std::vector<ExrPart> parts;
     for (int i = 0; i < in.parts(); ++i) {
       const Imf::Header& h = in.header(i);
