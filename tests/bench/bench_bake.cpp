@@ -1,6 +1,8 @@
-// Benchmarks of the bake kernels: noise per sample and the cloud volumes (scripts/bench.sh bake).
+// Benchmarks of the bake kernels: noise per sample, the cloud volumes and the atmosphere's tables
+// (scripts/bench.sh bake).
 #include <benchmark/benchmark.h>
 
+#include "dusk/atmosphere/tables.h"
 #include "dusk/gen/cloud_volume.h"
 #include "dusk/noise/noise.h"
 #include "dusk/noise/random.h"
@@ -71,6 +73,18 @@ void BM_ReportClouds64(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(gen::reportClouds(p));
 }
 BENCHMARK(BM_ReportClouds64)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The default atmosphere's tables as the `atmosphere` generator bakes them (target: under 5 s on
+// 2 cores), on 1 and 2 threads.
+void BM_AtmosphereTables(benchmark::State& state) {
+  const atmosphere::Parameters p;
+  const int jobs = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const atmosphere::Table t = atmosphere::computeTransmittance(p, jobs);
+    benchmark::DoNotOptimize(atmosphere::computeMultipleScattering(p, t, jobs));
+  }
+}
+BENCHMARK(BM_AtmosphereTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace dusk
