@@ -154,4 +154,40 @@ glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, do
   return glm::dvec3(ms.sample({textureCoordFromUnitRange(u, ms.width), textureCoordFromUnitRange(v, ms.height)}));
 }
 
+glm::dvec3 skyRadiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu, double mu_s, double nu,
+                       int steps) {
+  // The view in the x-y plane (y up, the point on the y axis); the sun placed to give mu_s and nu.
+  const double sin_v = safeSqrt(1.0 - mu * mu);
+  const glm::dvec3 view(sin_v, mu, 0.0);
+  const double sun_x = sin_v > 1e-9 ? (nu - mu * mu_s) / sin_v : 0.0;
+  const glm::dvec3 sun(sun_x, mu_s, safeSqrt(1.0 - sun_x * sun_x - mu_s * mu_s));
+  const glm::dvec3 origin(0.0, r, 0.0);
+  const bool ground = rayHitsGround(p, r, mu);
+  const double t_max = ground ? distanceToBottom(p, r, mu) : distanceToTop(p, r, mu);
+  const double dt = t_max / steps;
+  const double phase_r = rayleighPhase(nu), phase_m = miePhase(p.mie_g, nu);
+  glm::dvec3 throughput(1.0), radiance(0.0);
+  for (int k = 0; k < steps; ++k) {
+    const glm::dvec3 y = origin + view * ((k + 0.5) * dt);
+    const double r_y = glm::length(y);
+    const double h = r_y - p.bottom_radius;
+    const double mu_s_y = glm::dot(y, sun) / r_y;
+    const glm::dvec3 rayleigh = p.rayleigh_scattering * rayleighDensity(p, h);
+    const double mie = p.mie_scattering * mieDensity(p, h);
+    const glm::dvec3 sigma_t = glm::max(extinction(p, h), glm::dvec3(1e-30));
+    const glm::dvec3 step_t = glm::exp(-sigma_t * dt);
+    glm::dvec3 source = transmittanceToSun(p, transmittance, r_y, mu_s_y) * (rayleigh * phase_r + glm::dvec3(mie * phase_m));
+    if (!ms.texels.empty()) source += multipleScattering(p, ms, r_y, mu_s_y) * (rayleigh + glm::dvec3(mie));
+    radiance += throughput * source * (1.0 - step_t) / sigma_t;
+    throughput *= step_t;
+  }
+  if (ground) {
+    const glm::dvec3 n = glm::normalize(origin + view * t_max);
+    const double mu_s_ground = glm::dot(n, sun);
+    radiance += throughput * transmittanceToSun(p, transmittance, p.bottom_radius, mu_s_ground) * std::max(mu_s_ground, 0.0) *
+                p.ground_albedo / kPi;
+  }
+  return radiance;
+}
+
 }  // namespace dusk::atmosphere

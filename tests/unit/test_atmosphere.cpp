@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
 
 #include "dusk/atmosphere/model.h"
 #include "dusk/atmosphere/tables.h"
@@ -114,6 +117,88 @@ TEST(AtmosphereTables, MultipleScatteringIsPositiveAndFollowsTheSun) {
   EXPECT_LT(multipleScattering(dark, ms_dark, p.bottom_radius, 1.0).x, noon.x);  // the ground's light adds
   // Independent of the thread count.
   EXPECT_EQ(computeMultipleScattering(p, t, 1).texels, ms.texels);
+}
+
+// Single scattering by brute force, written here from the model's definition only: densities,
+// straight-line optical depths by fine quadrature, the sun's light scattered once along the view
+// ray, a hard Earth shadow. skyRadiance (table transmittance, 64 steps) must agree within 2% on
+// average over 24 directions at each sun elevation (the Earth's shadow edge, which dusk softens
+// over the sun's disc, is kept out by the elevations chosen).
+struct BruteForce {
+  Parameters p;
+  glm::dvec3 sigmaT(const glm::dvec3& x) const {
+    const double h = glm::length(x) - p.bottom_radius;
+    const double tent = h <= 10e3 || h >= 40e3 ? 0.0 : h <= 25e3 ? (h - 10e3) / 15e3 : (40e3 - h) / 15e3;
+    return p.rayleigh_scattering * std::exp(-h / 8000.0) + glm::dvec3(p.mie_extinction * std::exp(-h / 1200.0)) + p.ozone_absorption * tent;
+  }
+  // Distance along x + t d to the sphere of radius R (the far crossing), or -1 when it misses.
+  static double sphere(const glm::dvec3& x, const glm::dvec3& d, double radius, bool nearest) {
+    const double b = glm::dot(x, d), c = glm::dot(x, x) - radius * radius, disc = b * b - c;
+    if (disc < 0.0) return -1.0;
+    const double t = nearest ? -b - std::sqrt(disc) : -b + std::sqrt(disc);
+    return t;
+  }
+  glm::dvec3 depth(const glm::dvec3& x, const glm::dvec3& d, double length, int n) const {
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < n; ++i) {
+      const double s0 = static_cast<double>(i) / n, s1 = static_cast<double>(i + 1) / n;
+      const double t0 = length * s0 * s0, t1 = length * s1 * s1, tm = 0.5 * (t0 + t1);
+      sum += sigmaT(x + d * tm) * (t1 - t0);  // midpoint rule on a grid dense near x
+    }
+    return sum;
+  }
+  glm::dvec3 radiance(double r, const glm::dvec3& view, const glm::dvec3& sun) const {
+    const glm::dvec3 x(0.0, r, 0.0);
+    double t_max = sphere(x, view, p.top_radius, false);
+    const double t_ground = sphere(x, view, p.bottom_radius, true);
+    if (t_ground > 0.0) t_max = t_ground;
+    const double nu = glm::dot(view, sun);
+    const double k = 3.0 / (8.0 * 3.14159265358979323846) * (1.0 - p.mie_g * p.mie_g) / (2.0 + p.mie_g * p.mie_g);
+    const double phase_r = 3.0 / (16.0 * 3.14159265358979323846) * (1.0 + nu * nu);
+    const double phase_m = k * (1.0 + nu * nu) / std::pow(1.0 + p.mie_g * p.mie_g - 2.0 * p.mie_g * nu, 1.5);
+    glm::dvec3 sum(0.0), view_depth(0.0);
+    const int n = 400;
+    double t_prev = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double s0 = static_cast<double>(i) / n, s1 = static_cast<double>(i + 1) / n;
+      const double t0 = t_max * s0 * s0, t1 = t_max * s1 * s1, tm = 0.5 * (t0 + t1);
+      const glm::dvec3 y = x + view * tm;
+      view_depth += depth(x + view * t_prev, view, tm - t_prev, 8);
+      t_prev = tm;
+      if (sphere(y, sun, p.bottom_radius, true) > 0.0) continue;  // the Earth's shadow
+      const glm::dvec3 sun_depth = depth(y, sun, sphere(y, sun, p.top_radius, false), 400);
+      const double h = glm::length(y) - p.bottom_radius;
+      const glm::dvec3 scattering = p.rayleigh_scattering * std::exp(-h / 8000.0) * phase_r + glm::dvec3(p.mie_scattering * std::exp(-h / 1200.0) * phase_m);
+      sum += glm::exp(-view_depth - sun_depth) * scattering * (t1 - t0);
+    }
+    return sum;  // the ground's reflection left out: only views above the horizon are compared
+  }
+};
+
+TEST(AtmosphereSky, SingleScatteringAgreesWithBruteForce) {
+  Parameters p;
+  const Table t = computeTransmittance(p, 2);
+  const Table none;
+  BruteForce brute{p};
+  for (double elevation : {60.0, 30.0, 10.0, 2.0}) {
+    const double e = elevation * 3.14159265358979323846 / 180.0;
+    const glm::dvec3 sun(std::cos(e), std::sin(e), 0.0);
+    double error = 0.0;
+    int n = 0;
+    for (double view_elevation : {2.0, 10.0, 30.0, 60.0, 89.0, 20.0}) {
+      for (double azimuth : {0.0, 60.0, 120.0, 180.0}) {
+        const double ve = view_elevation * 3.14159265358979323846 / 180.0, az = azimuth * 3.14159265358979323846 / 180.0;
+        const glm::dvec3 view(std::cos(ve) * std::cos(az), std::sin(ve), std::cos(ve) * std::sin(az));
+        const double r = p.bottom_radius + 200.0;
+        const glm::dvec3 want = brute.radiance(r, view, sun);
+        const glm::dvec3 got = skyRadiance(p, t, none, r, view.y, sun.y, glm::dot(view, sun));
+        for (int c = 0; c < 3; ++c) error += std::abs(got[c] / want[c] - 1.0);
+        n += 3;
+      }
+    }
+    std::printf("single scattering, sun at %g degrees: mean error %.3f%% over %d values\n", elevation, 100.0 * error / n, n);
+    EXPECT_LT(error / n, 0.02) << "sun at " << elevation;
+  }
 }
 
 }  // namespace
