@@ -190,4 +190,42 @@ glm::dvec3 skyRadiance(const Parameters& p, const Table& transmittance, const Ta
   return radiance;
 }
 
+glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu_s, int zenith, int azimuth) {
+  // E = integral over the hemisphere of L cos(theta) d(omega), in cells of equal theta and phi
+  // steps: d(omega) = sin(theta) d(theta) d(phi). The sun in the x-y plane, views around it.
+  const glm::dvec3 sun(safeSqrt(1.0 - mu_s * mu_s), mu_s, 0.0);
+  const double d_theta = 0.5 * kPi / zenith, d_phi = 2.0 * kPi / azimuth;
+  glm::dvec3 sum(0.0);
+  for (int i = 0; i < zenith; ++i) {
+    const double theta = (i + 0.5) * d_theta;
+    const double mu = std::cos(theta);
+    for (int j = 0; j < azimuth; ++j) {
+      const double phi = (j + 0.5) * d_phi;
+      const glm::dvec3 view(std::sin(theta) * std::cos(phi), mu, std::sin(theta) * std::sin(phi));
+      sum += skyRadiance(p, transmittance, ms, r, mu, mu_s, glm::dot(view, sun), 32) * mu * std::sin(theta) * d_theta * d_phi;
+    }
+  }
+  return sum;
+}
+
+Table computeIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, int jobs, int width, int height) {
+  Table out{width, height, std::vector<glm::vec3>(static_cast<size_t>(width) * height)};
+  parallelFor(static_cast<size_t>(height), jobs, [&](size_t row) {
+    const int y = static_cast<int>(row);
+    const double v = unitRangeFromTextureCoord((y + 0.5) / height, height);
+    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
+    for (int x = 0; x < width; ++x) {
+      const double mu_s = std::clamp(unitRangeFromTextureCoord((x + 0.5) / width, width) * 2.0 - 1.0, -1.0, 1.0);
+      out.texels[static_cast<size_t>(y) * width + x] = glm::vec3(skyIrradiance(p, transmittance, ms, r, mu_s));
+    }
+  });
+  return out;
+}
+
+glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double mu_s) {
+  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
+  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
+  return glm::dvec3(table.sample({textureCoordFromUnitRange(u, table.width), textureCoordFromUnitRange(v, table.height)}));
+}
+
 }  // namespace dusk::atmosphere

@@ -90,10 +90,10 @@ atmosphere::Parameters atmosphereParameters(const AtmosphereRecipe& r) {
 Generator atmosphereGenerator() {
   Generator g;
   g.name = "atmosphere";
-  g.version = 1;
-  g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64 and multiple scattering 32x32, float RGB EXR per unit solar irradiance.";
+  g.version = 2;
+  g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64, multiple scattering 32x32 and the sky's irradiance 64x16, float RGB EXR per unit solar irradiance.";
   g.params = atmosphereSchema().specs();
-  g.outputs = [](const Params&) { return std::vector<std::string>{"transmittance.exr", "multiple_scattering.exr"}; };
+  g.outputs = [](const Params&) { return std::vector<std::string>{"transmittance.exr", "multiple_scattering.exr", "irradiance.exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
     const AtmosphereRecipe r = atmosphereSchema().decode(p);
     if (r.top_radius <= r.bottom_radius + 1.0) {
@@ -131,6 +131,11 @@ Generator atmosphereGenerator() {
                     {"u", std::string("sun zenith cosine * 0.5 + 0.5")}, {"v", std::string("altitude / atmosphere height")},
                     {"units", std::string("per unit solar irradiance and unit scattering coefficient (Hillaire 2020 Psi_ms)")}};
     io::writeExrDirect(sink.file("multiple_scattering.exr"), m);
+    Image e = tableImage(atmosphere::computeIrradiance(p, transmittance, ms, ctx.jobs));
+    e.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("irradiance")},
+                    {"u", std::string("sun zenith cosine * 0.5 + 0.5")}, {"v", std::string("altitude / atmosphere height")},
+                    {"units", std::string("the sky's light on a horizontal surface per unit solar irradiance (the sun's direct light excluded)")}};
+    io::writeExrDirect(sink.file("irradiance.exr"), e);
   };
   g.exportName = [](const Params& p) { return fmt::format("atmosphere_{}", p["preset"].get<std::string>()); };
   return g;

@@ -81,7 +81,8 @@ void BM_AtmosphereTables(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const atmosphere::Table t = atmosphere::computeTransmittance(p, jobs);
-    benchmark::DoNotOptimize(atmosphere::computeMultipleScattering(p, t, jobs));
+    const atmosphere::Table ms = atmosphere::computeMultipleScattering(p, t, jobs);
+    benchmark::DoNotOptimize(atmosphere::computeIrradiance(p, t, ms, jobs));
   }
 }
 BENCHMARK(BM_AtmosphereTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

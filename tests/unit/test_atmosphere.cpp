@@ -201,6 +201,37 @@ TEST(AtmosphereSky, SingleScatteringAgreesWithBruteForce) {
   }
 }
 
+// The irradiance table: a uniformly bright sky of radiance L gives pi L on a horizontal surface
+// (checks the hemisphere quadrature against the closed form), and the table's texels match a
+// finer integration of the same sky (32x32 cells against the table's 16x16): within 3% by day and
+// 6% with the sun just below the horizon, where the sky's light falls steeply between the table's
+// columns (2/64 apart in mu_s).
+TEST(AtmosphereSky, IrradianceQuadratureAndTable) {
+  double sum = 0.0;
+  const int zenith = 16, azimuth = 16;
+  const double pi = 3.14159265358979323846, d_theta = 0.5 * pi / zenith, d_phi = 2.0 * pi / azimuth;
+  for (int i = 0; i < zenith; ++i) sum += std::cos((i + 0.5) * d_theta) * std::sin((i + 0.5) * d_theta) * d_theta * d_phi * azimuth;
+  EXPECT_NEAR(sum, pi, 2e-3 * pi);  // the cells skyIrradiance integrates over, for L = 1
+
+  Parameters p;
+  const Table t = computeTransmittance(p, 2);
+  const Table ms = computeMultipleScattering(p, t, 2);
+  const Table e = computeIrradiance(p, t, ms, 2);
+  ASSERT_EQ(e.width, 64);
+  ASSERT_EQ(e.height, 16);
+  for (double mu_s : {1.0, 0.5, 0.1, -0.05}) {
+    const glm::dvec3 fine = skyIrradiance(p, t, ms, p.bottom_radius + 10.0, mu_s, 32, 32);
+    const glm::dvec3 table = irradiance(p, e, p.bottom_radius, mu_s);
+    std::printf("irradiance table / fine integration at mu_s %g: %.4f %.4f %.4f\n", mu_s, table.x / fine.x, table.y / fine.y, table.z / fine.z);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(table[c] / fine[c], 1.0, mu_s > 0.0 ? 0.03 : 0.06) << "mu_s " << mu_s << " channel " << c;
+  }
+  // Blue sky light exceeds red by day; the sky still lights the ground a little after sunset.
+  const glm::dvec3 noon = irradiance(p, e, p.bottom_radius, 1.0);
+  EXPECT_GT(noon.z, noon.x);
+  EXPECT_GT(irradiance(p, e, p.bottom_radius, -0.05).z, 0.0);
+  std::printf("sky irradiance per unit solar irradiance, sun at the zenith: %.4f %.4f %.4f\n", noon.x, noon.y, noon.z);
+}
+
 }  // namespace
 }  // namespace dusk::atmosphere
 

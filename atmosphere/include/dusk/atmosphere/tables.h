@@ -5,6 +5,7 @@
 //   top of the atmosphere, for rays above the horizon. u follows the distance to the top between
 //   its extremes, v the distance to the horizon (Bruneton 2017, "GetTransmittanceTextureUvFromRMu"),
 //   which puts texels where the transmittance changes fastest: at the horizon and near the ground.
+// - irradiance, 64x16: the sky's light on a horizontal surface (Bruneton's indirect irradiance).
 // - multiple scattering, 32x32: Hillaire's Psi_ms, the light scattered two or more times that
 //   reaches a point, per unit solar irradiance and unit scattering coefficient, assuming isotropic
 //   phase for the higher orders (the paper's section 5.5); u = mu_s * 0.5 + 0.5 (the sun's zenith
@@ -39,6 +40,8 @@ double unitRangeFromTextureCoord(double u, int n);
 inline constexpr int kTransmittanceWidth = 256;
 inline constexpr int kTransmittanceHeight = 64;
 inline constexpr int kMultipleScatteringSize = 32;
+inline constexpr int kIrradianceWidth = 64;
+inline constexpr int kIrradianceHeight = 16;
 
 glm::dvec2 transmittanceUv(const Parameters& p, double r, double mu);
 void transmittanceRMu(const Parameters& p, glm::dvec2 uv, double& r, double& mu);
@@ -55,6 +58,17 @@ glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, d
 Table computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size = kMultipleScatteringSize,
                                 int directions = 64, int steps = 20);
 glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s);
+
+// The sky's light on a horizontal surface (Bruneton's indirect irradiance, per unit solar
+// irradiance): the cosine-weighted integral of skyRadiance over the upper hemisphere at radius r
+// with the sun at zenith cosine mu_s, on `zenith` x `azimuth` midpoint cells (the sun's direct
+// light is not included: it is the transmittance to the sun times mu_s). The table is 64x16:
+// u = mu_s * 0.5 + 0.5, v = altitude / atmosphere height.
+glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu_s, int zenith = 16,
+                         int azimuth = 16);
+Table computeIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, int jobs, int width = kIrradianceWidth,
+                        int height = kIrradianceHeight);
+glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double mu_s);
 
 // The sky's radiance (per unit solar irradiance, 1/sr) seen from radius r along a direction of
 // zenith cosine mu, with the sun at zenith cosine mu_s and nu the cosine between the view and the

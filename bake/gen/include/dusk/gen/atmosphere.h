@@ -1,6 +1,7 @@
 // atmosphere — the physical atmosphere's tables (dusk/atmosphere/tables.h) baked for the renderer
-// and other engines: transmittance (256x64) and Hillaire's multiple scattering (32x32), float RGB
-// EXRs, per unit solar irradiance. Keyed by every parameter of the model.
+// and other engines: transmittance (256x64), Hillaire's multiple scattering (32x32) and the sky's
+// irradiance on a horizontal surface (64x16), float RGB EXRs, per unit solar irradiance. Row 0 of
+// each EXR is v = 0. Keyed by every parameter of the model.
 //
 // The parameters are those of dusk/atmosphere/model.h in users' units: radii, heights and
 // altitudes in km, coefficients in 1/Mm (10^-6 per metre), the sun's angular radius in degrees.
