@@ -29,6 +29,29 @@ double smoothstep(double a, double b, double x) {
   return t * t * (3.0 - 2.0 * t);
 }
 
+// A table over (mu_s, altitude) (multiple scattering, irradiance): u = mu_s * 0.5 + 0.5, v =
+// altitude / atmosphere height, texel centres; f(r, mu_s) per texel, rows over `jobs` threads.
+template <typename F>
+Table sunAltitudeTable(const Parameters& p, int width, int height, int jobs, F f) {
+  Table out{width, height, std::vector<glm::vec3>(static_cast<size_t>(width) * height)};
+  parallelFor(static_cast<size_t>(height), jobs, [&](size_t row) {
+    const int y = static_cast<int>(row);
+    const double v = unitRangeFromTextureCoord((y + 0.5) / height, height);
+    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
+    for (int x = 0; x < width; ++x) {
+      const double mu_s = std::clamp(unitRangeFromTextureCoord((x + 0.5) / width, width) * 2.0 - 1.0, -1.0, 1.0);
+      out.texels[static_cast<size_t>(y) * width + x] = glm::vec3(f(r, mu_s));
+    }
+  });
+  return out;
+}
+
+glm::dvec3 sampleSunAltitude(const Parameters& p, const Table& table, double r, double mu_s) {
+  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
+  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
+  return glm::dvec3(table.sample({textureCoordFromUnitRange(u, table.width), textureCoordFromUnitRange(v, table.height)}));
+}
+
 }  // namespace
 
 glm::vec3 Table::sample(glm::dvec2 uv) const {
@@ -91,68 +114,56 @@ glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, d
 }
 
 Table computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size, int directions, int steps) {
-  Table out{size, size, std::vector<glm::vec3>(static_cast<size_t>(size) * size)};
   const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(directions))));
-  parallelFor(static_cast<size_t>(size), jobs, [&](size_t row) {
-    const int yi = static_cast<int>(row);
-    const double v = unitRangeFromTextureCoord((yi + 0.5) / size, size);
-    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
-    for (int xi = 0; xi < size; ++xi) {
-      const double mu_s = std::clamp(unitRangeFromTextureCoord((xi + 0.5) / size, size) * 2.0 - 1.0, -1.0, 1.0);
-      const glm::dvec3 origin(0.0, r, 0.0);
-      const glm::dvec3 sun(safeSqrt(1.0 - mu_s * mu_s), mu_s, 0.0);
-      glm::dvec3 l2(0.0), f_ms(0.0);
-      // Directions stratified uniformly over the sphere (cos theta and phi on a side x side grid).
-      for (int i = 0; i < side; ++i) {
-        for (int j = 0; j < side; ++j) {
-          const double cos_theta = 1.0 - 2.0 * (j + 0.5) / side;
-          const double phi = 2.0 * kPi * (i + 0.5) / side;
-          const double sin_theta = safeSqrt(1.0 - cos_theta * cos_theta);
-          const glm::dvec3 w(sin_theta * std::cos(phi), cos_theta, sin_theta * std::sin(phi));
-          const double mu = cos_theta;
-          const bool ground = rayHitsGround(p, r, mu);
-          const double t_max = ground ? distanceToBottom(p, r, mu) : distanceToTop(p, r, mu);
-          const double dt = t_max / steps;
-          glm::dvec3 throughput(1.0), l(0.0), f(0.0);
-          for (int k = 0; k < steps; ++k) {
-            const glm::dvec3 y = origin + w * ((k + 0.5) * dt);
-            const double r_y = glm::length(y);
-            const double h = r_y - p.bottom_radius;
-            const glm::dvec3 sigma_s = p.rayleigh_scattering * rayleighDensity(p, h) + glm::dvec3(p.mie_scattering * mieDensity(p, h));
-            const glm::dvec3 sigma_t = glm::max(extinction(p, h), glm::dvec3(1e-30));
-            const glm::dvec3 step_t = glm::exp(-sigma_t * dt);
-            const glm::dvec3 sun_t = transmittanceToSun(p, transmittance, r_y, glm::dot(y, sun) / r_y);
-            // Each term integrated over the step against the step's own extinction (Hillaire's
-            // energy-conserving integration): integral of T sigma over the step = sigma (1 - T_step) / sigma_t.
-            l += throughput * sun_t * sigma_s * kIsotropicPhase * (1.0 - step_t) / sigma_t;
-            f += throughput * sigma_s * (1.0 - step_t) / sigma_t;
-            throughput *= step_t;
-          }
-          if (ground) {
-            const glm::dvec3 y = origin + w * t_max;
-            const glm::dvec3 n = glm::normalize(y);
-            const double mu_s_ground = glm::dot(n, sun);
-            l += throughput * transmittanceToSun(p, transmittance, p.bottom_radius, mu_s_ground) * std::max(mu_s_ground, 0.0) *
-                 p.ground_albedo / kPi;
-          }
-          l2 += l;
-          f_ms += f;
+  return sunAltitudeTable(p, size, size, jobs, [&](double r, double mu_s) {
+    const glm::dvec3 origin(0.0, r, 0.0);
+    const glm::dvec3 sun(safeSqrt(1.0 - mu_s * mu_s), mu_s, 0.0);
+    glm::dvec3 l2(0.0), f_ms(0.0);
+    // Directions stratified uniformly over the sphere (cos theta and phi on a side x side grid).
+    for (int i = 0; i < side; ++i) {
+      for (int j = 0; j < side; ++j) {
+        const double cos_theta = 1.0 - 2.0 * (j + 0.5) / side;
+        const double phi = 2.0 * kPi * (i + 0.5) / side;
+        const double sin_theta = safeSqrt(1.0 - cos_theta * cos_theta);
+        const glm::dvec3 w(sin_theta * std::cos(phi), cos_theta, sin_theta * std::sin(phi));
+        const double mu = cos_theta;
+        const bool ground = rayHitsGround(p, r, mu);
+        const double t_max = ground ? distanceToBottom(p, r, mu) : distanceToTop(p, r, mu);
+        const double dt = t_max / steps;
+        glm::dvec3 throughput(1.0), l(0.0), f(0.0);
+        for (int k = 0; k < steps; ++k) {
+          const glm::dvec3 y = origin + w * ((k + 0.5) * dt);
+          const double r_y = glm::length(y);
+          const double h = r_y - p.bottom_radius;
+          const glm::dvec3 sigma_s = p.rayleigh_scattering * rayleighDensity(p, h) + glm::dvec3(p.mie_scattering * mieDensity(p, h));
+          const glm::dvec3 sigma_t = glm::max(extinction(p, h), glm::dvec3(1e-30));
+          const glm::dvec3 step_t = glm::exp(-sigma_t * dt);
+          const glm::dvec3 sun_t = transmittanceToSun(p, transmittance, r_y, glm::dot(y, sun) / r_y);
+          // Each term integrated over the step against the step's own extinction (Hillaire's
+          // energy-conserving integration): integral of T sigma over the step = sigma (1 - T_step) / sigma_t.
+          l += throughput * sun_t * sigma_s * kIsotropicPhase * (1.0 - step_t) / sigma_t;
+          f += throughput * sigma_s * (1.0 - step_t) / sigma_t;
+          throughput *= step_t;
         }
+        if (ground) {
+          const glm::dvec3 y = origin + w * t_max;
+          const glm::dvec3 n = glm::normalize(y);
+          const double mu_s_ground = glm::dot(n, sun);
+          l += throughput * transmittanceToSun(p, transmittance, p.bottom_radius, mu_s_ground) * std::max(mu_s_ground, 0.0) *
+               p.ground_albedo / kPi;
+        }
+        l2 += l;
+        f_ms += f;
       }
-      const double n = static_cast<double>(side) * side;
-      l2 /= n;
-      f_ms /= n;
-      out.texels[static_cast<size_t>(yi) * size + xi] = glm::vec3(l2 / (1.0 - f_ms));
     }
+    const double n = static_cast<double>(side) * side;
+    l2 /= n;
+    f_ms /= n;
+    return l2 / (1.0 - f_ms);
   });
-  return out;
 }
 
-glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s) {
-  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
-  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
-  return glm::dvec3(ms.sample({textureCoordFromUnitRange(u, ms.width), textureCoordFromUnitRange(v, ms.height)}));
-}
+glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s) { return sampleSunAltitude(p, ms, r, mu_s); }
 
 glm::dvec3 skyRadiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu, double mu_s, double nu,
                        int steps) {
@@ -209,23 +220,9 @@ glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const 
 }
 
 Table computeIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, int jobs, int width, int height) {
-  Table out{width, height, std::vector<glm::vec3>(static_cast<size_t>(width) * height)};
-  parallelFor(static_cast<size_t>(height), jobs, [&](size_t row) {
-    const int y = static_cast<int>(row);
-    const double v = unitRangeFromTextureCoord((y + 0.5) / height, height);
-    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
-    for (int x = 0; x < width; ++x) {
-      const double mu_s = std::clamp(unitRangeFromTextureCoord((x + 0.5) / width, width) * 2.0 - 1.0, -1.0, 1.0);
-      out.texels[static_cast<size_t>(y) * width + x] = glm::vec3(skyIrradiance(p, transmittance, ms, r, mu_s));
-    }
-  });
-  return out;
+  return sunAltitudeTable(p, width, height, jobs, [&](double r, double mu_s) { return skyIrradiance(p, transmittance, ms, r, mu_s); });
 }
 
-glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double mu_s) {
-  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
-  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
-  return glm::dvec3(table.sample({textureCoordFromUnitRange(u, table.width), textureCoordFromUnitRange(v, table.height)}));
-}
+glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double mu_s) { return sampleSunAltitude(p, table, r, mu_s); }
 
 }  // namespace dusk::atmosphere
