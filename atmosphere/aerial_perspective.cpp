@@ -38,8 +38,8 @@ AerialVolume computeAerialPerspective(const Tables& tables, const glm::dvec3& ca
         const glm::dvec3& sigma_t = m.extinction;
         const glm::dvec3 step_t = glm::exp(-sigma_t * dt);
         const glm::dvec3 sun_t = transmittanceToSun(p, tables.transmittance, r, mu_s);
-        const glm::dvec3 ms = multipleScattering(p, tables.multiple_scattering, r, mu_s);
-        const glm::dvec3 source = sun_t * (rayleigh * phase_r + glm::dvec3(mie * phase_m)) + ms * (rayleigh + glm::dvec3(mie));
+        const glm::dvec3 source =
+            sun_t * (rayleigh * phase_r + glm::dvec3(mie * phase_m)) + tables.multiple_scattering.inscattered(p, x, sun, d, m);
         light += throughput * source * (1.0 - step_t) / sigma_t;
         throughput *= step_t;
       }

@@ -27,7 +27,7 @@ glm::dvec3 sampled(const Table& t, double u, double v) {
 double skyViewHorizon(const Parameters& p, double r) { return kPi - std::asin(std::clamp(p.bottom_radius / r, 0.0, 1.0)); }
 double skyViewRow(double theta, double theta_h) { return theta < theta_h ? aboveRow(theta, theta_h) : belowRow(theta, theta_h); }
 
-SkyView computeSkyView(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu_s, int jobs,
+SkyView computeSkyView(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu_s, int jobs,
                        const Table* ground_irradiance, int width, int height, int steps) {
   SkyView view;
   view.p = p;

@@ -122,9 +122,9 @@ AtmosphereTables readAtmosphereTables(const std::vector<std::filesystem::path>& 
     throw runtimeError(fmt::format("{}: dusk:parameters is not the atmosphere's parameters: {}", files[0].string(), e.what()));
   }
   out.transmittance = tableOf(t, files[0], atmosphere::kTransmittanceWidth, atmosphere::kTransmittanceHeight);
-  out.multiple_scattering = tableOf(io::readExr(files[1]), files[1], atmosphere::kMultipleScatteringSize, atmosphere::kMultipleScatteringSize);
+  out.multiple_scattering = atmosphere::ScatteringTable::unpacked(
+      out.parameters, tableOf(io::readExr(files[1]), files[1], 6 * atmosphere::kMultipleScatteringSize, atmosphere::kMultipleScatteringSize));
   out.irradiance = tableOf(io::readExr(files[2]), files[2], atmosphere::kIrradianceWidth, atmosphere::kIrradianceHeight);
-  out.multiple_scattering.cacheLogs();
   out.irradiance.cacheLogs();
   return out;
 }
@@ -154,8 +154,8 @@ atmosphere::Parameters atmosphereParameters(const AtmosphereRecipe& r) {
 Generator atmosphereGenerator() {
   Generator g;
   g.name = "atmosphere";
-  g.version = 3;  // 3: the ground's part in the multiple-scattering transfer
-  g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64, multiple scattering 32x32 and the sky's irradiance 64x16, float RGB EXR per unit solar irradiance.";
+  g.version = 4;  // 3: the ground's part in the multiple-scattering transfer; 4: iterated orders with the light's moments
+  g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64, multiple scattering (iterated orders, fluence and angular moments) 6x32x32 and the sky's irradiance 64x16, float RGB EXR per unit solar irradiance.";
   g.params = atmosphereSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"transmittance.exr", "multiple_scattering.exr", "irradiance.exr"}; };
   g.check = [](const ConfigMap& map, Params& p, Params&) {
@@ -184,17 +184,19 @@ Generator atmosphereGenerator() {
   g.generate = [](const Params& j, const GenerateContext& ctx, ArtifactSink& sink) {
     const atmosphere::Parameters p = atmosphereParameters(atmosphereSchema().decode(j));
     const atmosphere::Table transmittance = atmosphere::computeTransmittance(p, ctx.jobs);
-    const atmosphere::Table ms = atmosphere::computeMultipleScattering(p, transmittance, ctx.jobs);
+    const atmosphere::ScatteringTable ms = atmosphere::computeMultipleScattering(p, transmittance, ctx.jobs);
     Image t = tableImage(transmittance);
     t.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("transmittance")},
                     {"parameters", parametersJson(p).dump()},
                     {"u", std::string("distance to the top of the atmosphere, Bruneton 2017")},
                     {"v", std::string("distance to the horizon, Bruneton 2017")}};
     io::writeExrDirect(sink.file("transmittance.exr"), t);
-    Image m = tableImage(ms);
+    Image m = tableImage(ms.packed());
     m.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("multiple_scattering")},
                     {"u", std::string("sun zenith cosine * 0.5 + 0.5")}, {"v", std::string("altitude / atmosphere height")},
-                    {"units", std::string("per unit solar irradiance and unit scattering coefficient (Hillaire 2020 Psi_ms)")}};
+                    {"planes", std::string("six 32x32 planes side by side: F / (4 pi) (Hillaire 2020 Psi_ms), then J_up / F, J_sun / F, "
+                                           "M_up,up / F, M_sun,sun / F, M_up,sun / F (the light's angular moments)")},
+                    {"units", std::string("per unit solar irradiance and unit scattering coefficient")}};
     io::writeExrDirect(sink.file("multiple_scattering.exr"), m);
     Image e = tableImage(atmosphere::computeIrradiance(p, transmittance, ms, ctx.jobs));
     e.attributes = {{"generator", std::string("atmosphere")}, {"table", std::string("irradiance")},

@@ -89,7 +89,7 @@ void BM_AtmosphereTables(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const atmosphere::Table t = atmosphere::computeTransmittance(p, jobs);
-    const atmosphere::Table ms = atmosphere::computeMultipleScattering(p, t, jobs);
+    const atmosphere::ScatteringTable ms = atmosphere::computeMultipleScattering(p, t, jobs);
     benchmark::DoNotOptimize(atmosphere::computeIrradiance(p, t, ms, jobs));
   }
 }

@@ -109,8 +109,8 @@ TEST(AtmosphereTables, TransmittanceTableMatchesDirectIntegration) {
 TEST(AtmosphereTables, MultipleScatteringIsPositiveAndFollowsTheSun) {
   Parameters p;
   Table t = computeTransmittance(p, 2);
-  Table ms = computeMultipleScattering(p, t, 2);
-  for (const glm::vec3& v : ms.texels) {
+  ScatteringTable ms = computeMultipleScattering(p, t, 2);
+  for (const glm::vec3& v : ms.fluence.texels) {
     for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(v[c]) && v[c] >= 0.0f);
   }
   const glm::dvec3 noon = multipleScattering(p, ms, p.bottom_radius, 1.0);
@@ -119,10 +119,10 @@ TEST(AtmosphereTables, MultipleScatteringIsPositiveAndFollowsTheSun) {
   EXPECT_GT(noon.z, noon.x);  // Rayleigh: blue scattered most
   Parameters dark = p;
   dark.ground_albedo = 0.0;
-  Table ms_dark = computeMultipleScattering(dark, t, 2);
+  ScatteringTable ms_dark = computeMultipleScattering(dark, t, 2);
   EXPECT_LT(multipleScattering(dark, ms_dark, p.bottom_radius, 1.0).x, noon.x);  // the ground's light adds
   // Independent of the thread count.
-  EXPECT_EQ(computeMultipleScattering(p, t, 1).texels, ms.texels);
+  EXPECT_EQ(computeMultipleScattering(p, t, 1).packed().texels, ms.packed().texels);
 }
 
 // Single scattering by brute force, written here from the model's definition only: densities,
@@ -184,7 +184,7 @@ struct BruteForce {
 TEST(AtmosphereSky, SingleScatteringAgreesWithBruteForce) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
-  const Table none;
+  const ScatteringTable none;
   BruteForce brute{p};
   for (double elevation : {60.0, 30.0, 10.0, 2.0}) {
     const double e = elevation * 3.14159265358979323846 / 180.0;
@@ -403,14 +403,18 @@ struct Reference {
 // 25 directions (view elevations 3-89 degrees, 0-180 degrees from the sun's azimuth) for each sun
 // elevation. Single scattering must agree within 1% (the light-weighted error) at every elevation,
 // twilight included. The total: issue 13 asks for a 2% mean error; dusk's multiple scattering
-// (Hillaire's isotropic Psi_ms, with the ground's transfer added) misses it, by too little light in
-// orders >= 3 by day and too much in the Earth's shadow. The bounds below are today's errors with a
-// margin, so that a change that makes them worse fails; at -12 degrees the reference itself is not
-// converged (its order-2 quadrature resolves the thin sunlit layer poorly), so it is printed only.
+// (iterated orders with the light's angular moments, tables.h) meets it with the sun at 60, 30 and
+// 10 degrees (1.7, 1.6, 1.7%) and misses it at 2 and -2 degrees (2.3, 4.6%: dusk's orders >= 2 are
+// 9% low there; a 128x128 table halves the order-2 gap, so part is the table's resolution). In
+// the Earth's shadow (-6, -12 degrees) the reference itself is not converged: its order-2
+// quadrature about the view direction samples the thin sunlit layer poorly, and doubling its
+// directions or its points along the view moves its sky by 5-40% per view elevation, so -6 has a
+// loose bound and -12 is printed only. The bounds are today's errors with a margin, so that a
+// change that makes them worse fails.
 TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
-  const Table ms = computeMultipleScattering(p, t, 2);
+  const ScatteringTable ms = computeMultipleScattering(p, t, 2);
   const BruteForce brute{p};
   const SunDepth sun_depth(brute);
   const double deg = 3.14159265358979323846 / 180.0;
@@ -429,14 +433,16 @@ TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
       const double r = p.bottom_radius + 200.0;
       Value& v = values[k];
       v.got = skyRadiance(p, t, ms, r, view.y, sun.y, glm::dot(view, sun))[c];
-      v.got_single = skyRadiance(p, t, Table{}, r, view.y, sun.y, glm::dot(view, sun))[c];
+      v.got_single = skyRadiance(p, t, ScatteringTable{}, r, view.y, sun.y, glm::dot(view, sun))[c];
       v.single = brute.radiance(r, view, sun)[c];
       Reference ref{brute, sun_depth, c, std::mt19937_64(k + 1)};
       ref.higherOrders(glm::dvec3(0.0, r, 0.0), view, sun, 16, 24, v.second, v.later);
     });
-    double error = 0.0, second = 0.0, later = 0.0, single_error = 0.0, single_sum = 0.0;
+    double error = 0.0, second = 0.0, later = 0.0, single_error = 0.0, single_sum = 0.0, ms_got = 0.0, ms_want = 0.0;
     for (const Value& v : values) {
       const double want = v.single + v.second + v.later;
+      ms_got += v.got - v.got_single;
+      ms_want += v.second + v.later;
       error += std::abs(v.got / want - 1.0);
       second += v.second / want;
       later += v.later / want;
@@ -445,10 +451,11 @@ TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
     }
     const double n = static_cast<double>(values.size());
     std::printf("sun at %g degrees: all orders' mean error %.2f%% over %zu values (order 2: %.0f%% of the light, orders >= 3: %.0f%%); "
-                "single scattering's %.2f%%\n",
-                elevation, 100.0 * error / n, values.size(), 100.0 * second / n, 100.0 * later / n, 100.0 * single_error / single_sum);
+                "single scattering's %.2f%%; dusk's orders >= 2 / the reference's %.3f\n",
+                elevation, 100.0 * error / n, values.size(), 100.0 * second / n, 100.0 * later / n, 100.0 * single_error / single_sum,
+                ms_got / ms_want);
     EXPECT_LT(single_error / single_sum, 0.01) << "sun at " << elevation;
-    const std::map<double, double> bound{{60.0, 0.03}, {30.0, 0.04}, {10.0, 0.055}, {2.0, 0.065}, {-2.0, 0.085}, {-6.0, 0.2}};
+    const std::map<double, double> bound{{60.0, 0.02}, {30.0, 0.02}, {10.0, 0.02}, {2.0, 0.028}, {-2.0, 0.055}, {-6.0, 0.2}};
     if (bound.count(elevation)) {
       EXPECT_LT(error / n, bound.at(elevation)) << "sun at " << elevation;
     }
@@ -469,7 +476,7 @@ TEST(AtmosphereSky, IrradianceQuadratureAndTable) {
 
   Parameters p;
   const Table t = computeTransmittance(p, 2);
-  const Table ms = computeMultipleScattering(p, t, 2);
+  const ScatteringTable ms = computeMultipleScattering(p, t, 2);
   const Table e = computeIrradiance(p, t, ms, 2);
   ASSERT_EQ(e.width, 64);
   ASSERT_EQ(e.height, 16);
@@ -492,7 +499,7 @@ TEST(AtmosphereSky, IrradianceQuadratureAndTable) {
 TEST(AtmosphereSky, SkyViewTableMatchesTheDirectSky) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
-  const Table ms = computeMultipleScattering(p, t, 2);
+  const ScatteringTable ms = computeMultipleScattering(p, t, 2);
   const double r = p.bottom_radius + 160.0, deg = 3.14159265358979323846 / 180.0;
   for (double elevation : {30.0, 2.0, -4.0}) {
     const double mu_s = std::sin(elevation * deg);
@@ -580,7 +587,7 @@ TEST(AtmosphereAerial, VolumeFollowsTheAir) {
 TEST(AtmosphereSky, MeasuredAnchors) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
-  const Table ms = computeMultipleScattering(p, t, 2);
+  const ScatteringTable ms = computeMultipleScattering(p, t, 2);
   const Table e = computeIrradiance(p, t, ms, 2);
   const double deg = 3.14159265358979323846 / 180.0, r = p.bottom_radius;
   auto direct = [&](double elevation) { return kSolarIlluminance * luminance(transmittanceToSun(p, t, r, std::sin(elevation * deg))); };

@@ -40,7 +40,7 @@ double skyViewRow(double theta, double theta_h);
 
 // Over `jobs` threads; the result does not depend on `jobs`.
 // ground_irradiance: as skyLight's (the ground lit by the sky as well), or null.
-SkyView computeSkyView(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu_s, int jobs,
+SkyView computeSkyView(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu_s, int jobs,
                        const Table* ground_irradiance = nullptr, int width = kSkyViewWidth, int height = kSkyViewHeight, int steps = 64);
 
 }  // namespace dusk::atmosphere

@@ -6,16 +6,20 @@
 //   its extremes, v the distance to the horizon (Bruneton 2017, "GetTransmittanceTextureUvFromRMu"),
 //   which puts texels where the transmittance changes fastest: at the horizon and near the ground.
 // - irradiance, 64x16: the sky's light on a horizontal surface (Bruneton's indirect irradiance).
-// - multiple scattering, 32x32: Hillaire's Psi_ms, the light scattered two or more times that
-//   reaches a point, per unit solar irradiance and unit scattering coefficient, assuming isotropic
-//   phase for the higher orders (the paper's section 5.5); u = mu_s * 0.5 + 0.5 (the sun's zenith
-//   cosine), v = altitude / atmosphere height. The series of orders 2..inf is summed in closed
-//   form, L_2 / (1 - f_ms).
+// - multiple scattering, 32x32: the light of every order that reaches a point (there to be
+//   scattered once more toward the viewer: orders >= 2 of what the viewer sees), per unit solar
+//   irradiance, as Hillaire's Psi_ms (section 5.5: u = mu_s * 0.5 + 0.5, the sun's zenith cosine;
+//   v = altitude / atmosphere height) but with its orders iterated instead of summed as Hillaire's
+//   geometric series, and with the light's angular shape: besides the fluence, its first and second
+//   angular moments (five numbers, by symmetry about the sun's vertical), so that the last
+//   scattering toward the viewer applies the Rayleigh phase exactly and the Mie phase to its second
+//   Legendre term, where Hillaire assumes an isotropic phase (ScatteringTable below).
 //
 // Texels are sampled at their centres (Bruneton's GetTextureCoordFromUnitRange); values are RGB
 // floats, per unit solar irradiance.
 #pragma once
 
+#include <array>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <vector>
@@ -44,10 +48,38 @@ struct Table {
 double textureCoordFromUnitRange(double x, int n);
 double unitRangeFromTextureCoord(double u, int n);
 
+// The multiple-scattering table. At each (r, mu_s) the light L(w) arriving from the directions w,
+// integrated over the sphere: the fluence F = integral of L, the first moment J = integral of L w
+// and the second M = integral of L w w^T, in the point's frame (up; the horizontal toward the sun;
+// their normal, across which the light is symmetric, so that J has two components and M four, one
+// of them given by trace M = F). `fluence` holds F / (4 pi) (Hillaire's Psi_ms, sampled in the
+// logarithm); `shape` the ratios J_up / F, J_sun / F, M_up,up / F, M_sun,sun / F and M_up,sun / F
+// (sampled linearly). The light scattered toward a view direction v is then, for a phase function
+// of Legendre coefficients chi_1, chi_2 (each 1 for l = 0), F / (4 pi) (1 + 3 chi_1 J.v / F +
+// 5/2 chi_2 (3 v.M.v / F - 1)): exact for Rayleigh (chi_1 = 0, chi_2 = 1/10), the Mie phase's first
+// three Legendre terms. Baked as one 192x32 table, the six 32x32 planes side by side.
+struct ScatteringTable {
+  Table fluence;
+  std::array<Table, 5> shape;
+  double mie_chi1 = 0.0, mie_chi2 = 0.0;  // the Mie phase's Legendre coefficients
+  bool empty() const { return fluence.texels.empty(); }
+  Table packed() const;
+  static ScatteringTable unpacked(const Parameters& p, const Table& packed);
+  // The light scattered per unit length toward the view direction `view` at y (from the planet's
+  // centre) with the sun along `sun`, by the medium m there (per unit solar irradiance).
+  glm::dvec3 inscattered(const Parameters& p, const glm::dvec3& y, const glm::dvec3& sun, const glm::dvec3& view, const Medium& m) const;
+};
+
+// The phase function's Legendre coefficient chi_l = 2 pi integral of P(nu) P_l(nu) dnu (l = 1, 2)
+// for the Cornette-Shanks phase of asymmetry g.
+double miePhaseLegendre(double g, int l);
+
 // An atmosphere as the bake stores it and the renderer reads it: its parameters and three tables.
 struct Tables {
   Parameters parameters;
-  Table transmittance, multiple_scattering, irradiance;
+  Table transmittance;
+  ScatteringTable multiple_scattering;
+  Table irradiance;
 };
 
 inline constexpr int kTransmittanceWidth = 256;
@@ -67,19 +99,24 @@ glm::dvec3 transmittanceToTop(const Parameters& p, const Table& transmittance, d
 // above the horizon (Bruneton's smooth step over the disc's angular size).
 glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, double r, double mu_s);
 
-// Hillaire's Psi_ms table; `directions` on the sphere (a square number) and `steps` per ray.
-Table computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size = kMultipleScatteringSize,
-                                int directions = 64, int steps = 20);
-glm::dvec3 multipleScattering(const Parameters& p, const Table& ms, double r, double mu_s);
+// The multiple-scattering table by iterated orders: the light scattered once (the true phase
+// functions; Mie's lobe from directions drawn about the sun) and reflected once by the sunlit
+// ground, then `orders` - 1 more orders, each scattered with the phase functions applied to the
+// previous order's moments and reflected by the ground, and the rest as the geometric series of the
+// last two orders' ratio; `directions` per point on the sphere (a square number), `steps` per ray.
+ScatteringTable computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size = kMultipleScatteringSize,
+                                          int directions = 64, int steps = 20, int orders = 5);
+// Psi_ms at (r, mu_s): the fluence over 4 pi.
+glm::dvec3 multipleScattering(const Parameters& p, const ScatteringTable& ms, double r, double mu_s);
 
 // The sky's light on a horizontal surface (Bruneton's indirect irradiance, per unit solar
 // irradiance): the cosine-weighted integral of skyRadiance over the upper hemisphere at radius r
 // with the sun at zenith cosine mu_s, on `zenith` x `azimuth` midpoint cells (the sun's direct
 // light is not included: it is the transmittance to the sun times mu_s). The table is 64x16:
 // u = mu_s * 0.5 + 0.5, v = altitude / atmosphere height.
-glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu_s, int zenith = 16,
+glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu_s, int zenith = 16,
                          int azimuth = 16);
-Table computeIrradiance(const Parameters& p, const Table& transmittance, const Table& ms, int jobs, int width = kIrradianceWidth,
+Table computeIrradiance(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, int jobs, int width = kIrradianceWidth,
                         int height = kIrradianceHeight);
 glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double mu_s);
 
@@ -89,8 +126,8 @@ glm::dvec3 irradiance(const Parameters& p, const Table& table, double r, double 
 // table, the Earth's shadow) plus Hillaire's multiple scattering (eq. 10: sigma_s Psi_ms), marched
 // over `steps` segments (growing as t = length s^2: short near the viewer, where the air is dense)
 // to the top of the atmosphere or to the ground, whose sunlit Lambertian
-// reflection is added (Hillaire 2020, eq. 1-3). Pass an empty `ms` Table for single scattering only.
-glm::dvec3 skyRadiance(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu, double mu_s, double nu,
+// reflection is added (Hillaire 2020, eq. 1-3). Pass an empty `ms` for single scattering only.
+glm::dvec3 skyRadiance(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu, double mu_s, double nu,
                        int steps = 64);
 
 // skyRadiance's parts, with the phase functions kept out of the single scattering (Bruneton's
@@ -104,7 +141,7 @@ struct SkyLight {
   glm::dvec3 transmittance{1.0};
   glm::dvec3 radiance(const Parameters& p, double nu) const;
 };
-SkyLight skyLight(const Parameters& p, const Table& transmittance, const Table& ms, double r, double mu, double mu_s, double nu,
+SkyLight skyLight(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu, double mu_s, double nu,
                   int steps = 64, const Table* ground_irradiance = nullptr);
 
 }  // namespace dusk::atmosphere
