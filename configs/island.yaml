@@ -57,15 +57,6 @@ bake:
     heightmap: island
     stride: 4
 
-  # The sky dome's colour gradient: time of day along x (day, sunset at 0.5, night), zenith to
-  # horizon along y, alpha 0 at night so the stars show through. Colours are linear Rec.709.
-  sky:
-    generator: sky_gradient
-    width: 256            # texels (time of day)
-    height: 128           # texels (zenith to horizon)
-    sunset: 0.5
-    night_alpha: 0.0
-
   # Terrain material layers (sand, grass, rock, snow): 512² tileable albedo and normals each.
   materials:
     generator: terrain_materials
@@ -94,6 +85,12 @@ bake:
   #     height_scale: 150.0   # m per unit
   #     texel_size: 2.0       # m
 
+# The air: Bruneton's and Hillaire's atmosphere (docs/atmosphere.md), baked into scattering tables
+# that light the whole scene. Presets clear | hazy | polluted, or a visibility in km; every
+# coefficient is a key (docs/config.md).
+atmosphere:
+  preset: clear
+
 # The time-lapse `dusk render` makes of the island: dawn to night in 48 frames.
 render:
   resolution: [960, 540]        # pixels
@@ -102,15 +99,16 @@ render:
   output: renders/island.####.exr   # scene-linear EXR, half, RGBA + Z
   preview: renders/island.####.png  # sRGB previews through OpenColorIO
   view: ACES 1.0 - SDR Video    # or Un-tone-mapped
-  exposure: 0.0                 # stops, previews only
-  sun: {latitude: 35.0, declination: 12.0, intensity: 3.0, ambient: 0.35}
+  exposure: auto                # metered per frame from the atmosphere, smoothed over neighbours; or {ev100: N}
+  sun: {latitude: 35.0, declination: 12.0}
   terrain: {heightmap: island, normal_map: island_normals, materials: materials, stride: 2, grid: 32,
             lod_distance: 300.0, material_scale: 24.0}
   # Waving grass around the camera (density: objects per m², the grass pass's cost) and the calm
   # sea with its planar reflection (reflection: the reflection target's size, a fraction of the frame).
   grass: {texture: grass, density: 5.0, box: 100.0, quads: 3}
   water: {normals: water, level: 0.0, reflection: 0.5}
-  sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0,
+  # The physical sky (sky.model: gradient is the report's painted one); frames are in cd/m².
+  sky: {dome: sky_dome, stars: stars,
         clouds: clouds, cloud_height: 1500.0, cloud_scale: 6000.0, cloud_cover: 0.62,
         wind: {speed: 0.00002, period: 1800.0, spread: 25.0, direction: 30.0}}
   camera:                       # keyframes by frame number; Catmull-Rom between them

@@ -129,8 +129,8 @@ void checkFrameFits(const gl::GlContext& context, const RenderSettings& s) {
 }
 
 std::vector<std::string> renderAssets(const RenderSettings& s) {
-  std::vector<std::string> names = {s.sky.dome, s.sky.gradient, s.sky.stars, s.terrain.heightmap, s.terrain.normal_map, s.terrain.materials};
-  for (const std::string* optional : {&s.sky.clouds, &s.grass.texture, &s.water.normals, &s.sky.atmosphere}) {
+  std::vector<std::string> names = {s.sky.dome, s.sky.stars, s.terrain.heightmap, s.terrain.normal_map, s.terrain.materials};
+  for (const std::string* optional : {&s.sky.gradient, &s.sky.clouds, &s.grass.texture, &s.water.normals, &s.sky.atmosphere}) {
     if (!optional->empty()) names.push_back(*optional);
   }
   return names;

@@ -109,7 +109,8 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
   // The sample's passes, in order.
   const auto& star_files = assets.count(s.sky.stars) ? assets.at(s.sky.stars) : std::vector<std::filesystem::path>{};
   if (star_files.size() < 2) throw runtimeError(fmt::format("the star asset {} has no equirect map: set equirect_width > 0", s.sky.stars));
-  scene::SkyAssets sky_assets{fileOf(assets, s.sky.dome, 0, "dome"), fileOf(assets, s.sky.gradient, 0, "sky gradient"), star_files[1], {}, {}};
+  scene::SkyAssets sky_assets{fileOf(assets, s.sky.dome, 0, "dome"), {}, star_files[1], {}, {}};
+  if (!s.sky.gradient.empty()) sky_assets.gradient = fileOf(assets, s.sky.gradient, 0, "sky gradient");
   if (s.sky.model == scene::SkySettings::Model::kPhysical) {
     auto it = assets.find(s.sky.atmosphere);
     if (it == assets.end()) throw runtimeError(fmt::format("the atmosphere asset {} has not been baked", s.sky.atmosphere));

@@ -185,12 +185,14 @@ const Schema<scene::SkySettings>& skySchema() {
   static const Schema<S> schema =
       Schema<S>()
           .choice("model", &S::model, std::vector<std::pair<std::string, S::Model>>{{"gradient", S::Model::kGradient}, {"physical", S::Model::kPhysical}},
-                  "gradient: the report's baked gradient and the air-mass sun; physical: the atmosphere's scattering (the scene's atmosphere section) for the sky, the sun's and the sky's light, in cd/m2")
+                  "physical: the atmosphere's scattering (the scene's atmosphere section) for the sky, the sun's and the sky's light, in cd/m2; gradient: the report's baked gradient and the air-mass sun")
+          .defaultDoc("`physical`")
           .asset("atmosphere", &S::atmosphere, {"atmosphere"}, "", "the physical model's atmosphere; default: the scene's atmosphere section (the asset atmosphere)")
           .defaultDoc("`atmosphere`")
           .number("airglow", &S::airglow, 15.0, 25.0, "mag/arcsec2", "the physical model's moonless night sky (airglow and unresolved stars), V band: 21.6 is 2.5e-4 cd/m2")
           .asset("dome", &S::dome, {"icosphere"}, "sky_dome", "the dome mesh")
-          .asset("gradient", &S::gradient, {"sky_gradient"}, "sky", "the sky colours by the sun's elevation")
+          .asset("gradient", &S::gradient, {"sky_gradient"}, "", "the gradient model's sky colours by the sun's elevation (sky.model: gradient only)")
+          .defaultDoc("`sky` (sky.model: gradient)")
           .asset("stars", &S::stars, {"star_field"}, "stars", "the night sky (a star_field with an equirect map)")
           .number("intensity", &S::intensity, 0, 1e6, "", "scale of the sky's light")
           .number("star_exposure", &S::star_exposure, 0, 1e9, "", "scale of the star map's radiance")
@@ -462,6 +464,16 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
     throw map.error(key, message);
   };
   renderSchema().read(r, s, ctx);
+  const bool physical = s.sky.model == scene::SkySettings::Model::kPhysical;
+  if (physical && !s.sky.gradient.empty()) {
+    throw r.map("sky").error("gradient", "the gradient is the gradient model's: set sky.model: gradient, or remove sky.gradient for the physical sky");
+  }
+  if (!physical && s.sky.gradient.empty()) {
+    s.sky.gradient = "sky";
+    ctx.asset(r.has("sky") ? r.map("sky") : r, r.has("sky") ? "model" : "sky", s.sky.gradient, {"sky_gradient"});
+  }
+  // The physical sky's frames are in cd/m2: a camera that is not told otherwise meters them.
+  if (physical && !r.has("exposure")) s.exposure.mode = ExposureSettings::Mode::kAuto;
   if (s.exposure.mode == ExposureSettings::Mode::kAuto && s.sky.model != scene::SkySettings::Model::kPhysical) {
     throw r.error("exposure", "auto exposure meters the physical sky: set sky.model: physical (or give stops or {ev100: N})");
   }
@@ -479,9 +491,9 @@ bool wantsAtmosphere(const ConfigDocument& doc) {
     const ConfigMap root = ConfigMap::root(doc);
     if (!root.has("render")) return false;
     const ConfigMap r = root.map("render");
-    if (!r.has("sky")) return false;
+    if (!r.has("sky")) return true;  // the default sky is physical
     const ConfigMap sky = r.map("sky");
-    return sky.has("model") && sky.string("model") == "physical" && !sky.has("atmosphere");
+    return (!sky.has("model") || sky.string("model") == "physical") && !sky.has("atmosphere");
   } catch (const Error&) {
     return false;
   }

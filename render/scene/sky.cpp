@@ -62,7 +62,9 @@ SkyPass::SkyPass(const gl::GlContext& context, const SkySettings& s, const SkyAs
     : gl_(context.gl()), settings_(s), program_(context, "sky.vert", "sky.frag", shader_dir) {
   io::DecodedMesh dome = io::decodeDraco(readFile(assets.dome), "dome");
   dome_.upload(gl_, &dome.mesh.positions[0].x, dome.mesh.positions.size() * 3, 3, dome.mesh.indices);
-  gradient_ = gl::texture2D(gl_, io::readExr(assets.gradient), {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  if (s.model == SkySettings::Model::kGradient) {
+    gradient_ = gl::texture2D(gl_, io::readExr(assets.gradient), {"R", "G", "B", "A"}, GL_RGBA16F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  }
   stars_ = gl::texture2D(gl_, io::readExr(assets.stars), {"R", "G", "B"}, GL_RGBA32F, GL_REPEAT, GL_CLAMP_TO_EDGE);
   program_.set("gradient", unit::kGradient)
       .set("stars", unit::kStars)

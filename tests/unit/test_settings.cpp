@@ -110,10 +110,19 @@ TEST(RenderSettings, UtcTimelinesUseTheRealSun) {
   EXPECT_EQ(s.sun.delta_t, 69.0);
 }
 
-// The camera's exposure: stops, EV100, or auto (physical sky only); the physical sky brings the
-// scene's atmosphere asset with it.
+// The camera's exposure: stops, EV100, or auto (physical sky only, and its default); the physical
+// sky is the default and brings the scene's atmosphere asset with it; the gradient model its gradient.
 TEST(RenderSettings, ExposureAndThePhysicalSky) {
-  EXPECT_EQ(read(kGroups).exposure.mode, ExposureSettings::Mode::kStops);
+  const RenderSettings d = read(kGroups);
+  EXPECT_EQ(d.sky.model, scene::SkySettings::Model::kPhysical);
+  EXPECT_EQ(d.sky.atmosphere, "atmosphere");
+  EXPECT_EQ(d.sky.gradient, "");
+  EXPECT_EQ(d.exposure.mode, ExposureSettings::Mode::kAuto);
+  const std::string gradient = "  terrain: {}\n  sky: {model: gradient}\n";
+  const RenderSettings g = read(gradient);
+  EXPECT_EQ(g.exposure.mode, ExposureSettings::Mode::kStops);
+  EXPECT_EQ(g.sky.gradient, "sky");
+  EXPECT_THAT(errorOf("  terrain: {}\n  sky: {gradient: sky}\n"), HasSubstr("render.sky.gradient: the gradient is the gradient model's"));
   EXPECT_EQ(read(std::string(kGroups) + "  exposure: -1.5\n").exposure.stops, -1.5);
   const RenderSettings ev = read(std::string(kGroups) + "  exposure: {ev100: 14}\n");
   EXPECT_EQ(ev.exposure.mode, ExposureSettings::Mode::kEv100);
@@ -127,7 +136,7 @@ TEST(RenderSettings, ExposureAndThePhysicalSky) {
   const RenderSettings b = read(physical + "  exposure: {auto: true, compensation: -0.5, min_ev100: -3}\n");
   EXPECT_EQ(b.exposure.compensation, -0.5);
   EXPECT_EQ(b.exposure.min_ev100, -3.0);
-  EXPECT_THAT(errorOf(std::string(kGroups) + "  exposure: auto\n"), HasSubstr("render.exposure: auto exposure meters the physical sky"));
+  EXPECT_THAT(errorOf(gradient + "  exposure: auto\n"), HasSubstr("render.exposure: auto exposure meters the physical sky"));
   EXPECT_THAT(errorOf(std::string(kGroups) + "  exposure: bright\n"), HasSubstr("render.exposure: expected a number of stops in -20..20, auto"));
   EXPECT_THAT(errorOf(std::string(kGroups) + "  exposure: 25\n"), HasSubstr("render.exposure: expected a number of stops in -20..20"));
   EXPECT_THAT(errorOf(std::string(kGroups) + "  exposure: {ev100: 40}\n"), HasSubstr("render.exposure.ev100: expected a finite number in -20..30, got 40"));

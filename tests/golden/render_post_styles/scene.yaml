@@ -16,7 +16,7 @@ render:
   time: {start: 15.0, end: 15.0}
   output: renders/styles.#.exr
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   post: [{effect: edges, strength: 0.7}, {effect: underwater, visibility: 900.0, wobble: 1.0}]
   camera:

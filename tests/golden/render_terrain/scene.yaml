@@ -16,7 +16,7 @@ render:
   output: renders/terrain.####.exr
   sun: {latitude: 40.0, declination: 10.0}
   terrain: {stride: 1, grid: 16, lod_distance: 60.0, material_scale: 12.0}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [-380.0, 150.0, 300.0], look_at: [0.0, 120.0, 0.0], fov: 50.0}
     - {frame: 3, position: [-80.0, 260.0, 60.0], look_at: [300.0, 60.0, -240.0], fov: 50.0}

@@ -19,7 +19,7 @@ render:
   output: renders/water.#.exr
   sun: {latitude: 35.0, declination: 0.0}
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   camera:
     - {frame: 0, position: [-840.0, 45.0, 40.0], look_at: [-745.0, 0.0, 0.0], fov: 55.0}

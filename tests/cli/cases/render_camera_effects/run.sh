@@ -13,7 +13,7 @@ render:
   output: OUT/p.#.exr
   motion_blur: {shutter_angle: 180.0}
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   camera:
     - {frame: 0, position: [-1200.0, 250.0, 1200.0], look_at: [0.0, 30.0, 0.0], fov: 50.0}
@@ -49,7 +49,7 @@ render:
   output: OUT/r.#.exr
   depth_of_field: {f_stop: 0.5, sensor_width: 300.0}
   terrain: {stride: 1, material_scale: 6.0}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [-300.0, 54.5, 0.0], look_at: [-260.0, 50.0, 0.0], fov: 40.0, focus: 8.0}
     - {frame: 2, position: [-300.0, 54.5, 0.0], look_at: [-260.0, 50.0, 0.0], fov: 40.0, focus: 80.0}

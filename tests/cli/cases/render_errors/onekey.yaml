@@ -16,6 +16,6 @@ render:
   output: renders/times.####.exr
   sun: {latitude: 35.0, declination: 0.0}
   terrain: {stride: 1}
-  sky: {star_exposure: 300.0, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, star_exposure: 300.0, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   camera:
     - {frame: 0, position: [0.0, 100.0, 0.0], look_at: [1.0, 0.0, 0.0]}

@@ -19,7 +19,7 @@ render:
   time: {start: 12.0, end: 12.0}
   output: back/b.#.exr
   terrain: {stride: 1}
-  sky: {}
+  sky: {model: gradient}
   grass: {}
   camera:
     - {frame: 0, position: [-300.0, 53.2, 0.0], look_at: [-280.0, 50.5, 6.0], fov: 55.0}
@@ -55,7 +55,7 @@ render:
   time: {start: 12.0, end: 12.00006}
   output: OUT/s.#.exr
   terrain: {stride: 1}
-  sky: {}
+  sky: {model: gradient}
   grass: {box: 50.0}
   camera:
     - {frame: 0, position: [-300.0, 53.2, 0.0], look_at: [-270.0, 51.0, 6.0], fov: 50.0}
@@ -80,7 +80,7 @@ render:
   time: {start: 10.0, end: 10.0}
   output: hz/h.#.exr
   terrain: {stride: 1}
-  sky: {}
+  sky: {model: gradient}
   water: {}
   camera:
     - {frame: 0, position: [2500.0, 12.0, 0.0], look_at: [3500.0, 12.0, 0.0], fov: 50.0}

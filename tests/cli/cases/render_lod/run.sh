@@ -9,7 +9,7 @@ render:
   time: {start: 12.0, end: 12.0}
   output: top/top.####.exr
   terrain: {stride: 1, grid: 8, lod_distance: 25.0}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [0.0, 380.0, 0.0], look_at: [0.0, 0.0, 1.0], fov: 60.0}
     - {frame: 1, position: [0.0, 380.0, 0.0], look_at: [0.0, 0.0, 1.0], fov: 60.0}

@@ -16,7 +16,7 @@ render:
   time: {start: 12.0, end: 12.0}
   output: $dir/f.##.exr
   terrain: {stride: 1, grid: 8, lod_distance: 40.0}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [0.0, 220.0, 700.0], look_at: [0.0, 0.0, 0.0], fov: 60.0}
     - {frame: 39, position: [0.0, 200.0, 640.0], look_at: [0.0, 0.0, -60.0], fov: 60.0}

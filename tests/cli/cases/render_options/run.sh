@@ -30,7 +30,7 @@ render:
   output: mine/frame.#.exr
   preview: mine/frame.#.jpg
   terrain: {heightmap: mine, normal_map: mine_normals, stride: 1}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [-700.0, 450.0, 700.0], look_at: [0.0, 80.0, 0.0], fov: 60.0}
     - {frame: 1, position: [-700.0, 450.0, 700.0], look_at: [0.0, 80.0, 0.0], fov: 60.0}

@@ -1,11 +1,11 @@
 # cli.render_physical: sourced by tests/cli/harness.sh in a scratch directory that holds this folder's
 # fixtures (see tests/cli/lib.sh for run, contains, json, py ...).
-# sky.model: physical: the default island under the atmosphere's sky, in cd/m2. The sky near the
+# The default island (sky.model: physical, the default, and exposure: auto) under the atmosphere's sky, in cd/m2. The sky near the
 # top of the frame (about 15 degrees up) must be as bright as a clear day's sky there, a twilight
 # sky and the airglow of night, and blue by day; auto exposure ramps from day to night; the frames
 # are the same bytes rendered alone.
 sed -e 's/  sky: {dome: sky_dome,/  sky: {model: physical, dome: sky_dome,/' -e 's/  resolution: \[960, 540\].*/  resolution: [160, 90]/' \
-    -e 's#renders/island#renders/p#' -e 's/  exposure: .*/  exposure: auto/' "$SRC/configs/island.yaml" > physical.yaml
+    -e 's#renders/island#renders/p#' "$SRC/configs/island.yaml" > physical.yaml
 grep -q "model: physical" physical.yaml && grep -q "exposure: auto" physical.yaml || fail "physical.yaml was not made"
 run 0 render physical.yaml --frames 0-42x6
 # The top 10 rows' mean, R G B, in cd/m2.
@@ -39,6 +39,15 @@ contains err.txt "render.sky.model: expected one of gradient, physical"
 sed 's/model: physical,/model: physical, airglow: 30,/' physical.yaml > bad_airglow.yaml
 run 2 render bad_airglow.yaml
 contains err.txt "render.sky.airglow: expected a finite number in 15..25, got 30"
-sed 's/model: physical,/model: physical, atmosphere: sky,/' physical.yaml > bad_asset.yaml
+sed 's/model: physical,/model: physical, atmosphere: stars,/' physical.yaml > bad_asset.yaml
 run 2 render bad_asset.yaml
-contains err.txt "render.sky.atmosphere: asset sky is made by sky_gradient; expected an asset made by atmosphere"
+contains err.txt "render.sky.atmosphere: asset stars is made by star_field; expected an asset made by atmosphere"
+# The gradient model needs its gradient (the asset sky by default), which the physical default scene has not.
+sed 's/model: physical,/model: gradient,/' physical.yaml > gradient.yaml
+run 2 render gradient.yaml
+contains err.txt 'render.sky.model: no asset "sky" in the scene'"'"'s bake section'
+printf 'bake:\n  sky: {generator: sky_gradient}\n' > with_gradient.yaml
+sed -n '/^bake:/,$p' physical.yaml | sed 1d >> with_gradient.yaml
+sed -i 's/model: physical,/model: physical, gradient: sky,/' with_gradient.yaml
+run 2 render with_gradient.yaml
+contains err.txt "render.sky.gradient: the gradient is the gradient model's"

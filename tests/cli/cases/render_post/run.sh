@@ -11,7 +11,7 @@ render:
   time: {start: 16.9, end: 16.95}
   output: OUT/f.#.exr
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   post: POST
   camera:

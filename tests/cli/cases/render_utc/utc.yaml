@@ -15,7 +15,7 @@ render:
   output: renders/times.####.exr
   sun: {model: spa, latitude: 37.97, longitude: 23.72, elevation: 70.0}
   terrain: {stride: 1}
-  sky: {star_exposure: 300.0, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, star_exposure: 300.0, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   camera:
     - {frame: 0, position: [-1500.0, 300.0, 1300.0], look_at: [0.0, 30.0, 0.0], fov: 55.0}
     - {frame: 2, position: [-1400.0, 320.0, 1400.0], look_at: [0.0, 30.0, 0.0], fov: 55.0}

@@ -111,7 +111,7 @@ render:
   # sea with its planar reflection (reflection: the reflection target's size, a fraction of the frame).
   grass: {texture: grass, density: 5.0, box: 100.0, quads: 3}
   water: {normals: water, level: 0.0, reflection: 0.5}
-  sky: {dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0,
+  sky: {model: gradient, dome: sky_dome, gradient: sky, stars: stars, intensity: 1.0, star_exposure: 300.0,
         clouds: clouds, cloud_height: 1500.0, cloud_scale: 6000.0, cloud_cover: 0.62,
         wind: {speed: 0.00002, period: 1800.0, spread: 25.0, direction: 30.0}}
   camera:                       # keyframes by frame number; Catmull-Rom between them

@@ -18,7 +18,7 @@ render:
   output: renders/focus.#.exr
   depth_of_field: {f_stop: 0.5, sensor_width: 300.0, blades: 6}
   terrain: {stride: 1, material_scale: 6.0}
-  sky: {}
+  sky: {model: gradient}
   camera:
     - {frame: 0, position: [-300.0, 54.5, 0.0], look_at: [-260.0, 50.0, 0.0], fov: 40.0, focus: 8.0}
     - {frame: 1, position: [-300.0, 54.5, 0.0], look_at: [-260.0, 50.0, 0.0], fov: 40.0, focus: 80.0}

@@ -19,7 +19,7 @@ render:
   motion_blur: {shutter_angle: 180.0}
   motion_vectors: true
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   camera:
     - {frame: 0, position: [-1200.0, 250.0, 1200.0], look_at: [0.0, 30.0, 0.0], fov: 50.0}

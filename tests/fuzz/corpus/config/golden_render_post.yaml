@@ -17,7 +17,7 @@ render:
   time: {start: 16.9, end: 16.95}
   output: renders/post.#.exr
   terrain: {stride: 1}
-  sky: {clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
+  sky: {model: gradient, clouds: clouds, cloud_height: 1200.0, cloud_scale: 3000.0, cloud_cover: 0.6}
   water: {}
   post: [{effect: glow, radius: 4.0, strength: 0.5}, {effect: depth_of_field, radius: 4.0, range: 2000.0}, {effect: ghosting, persistence: 0.5}]
   camera:

@@ -31,8 +31,8 @@ namespace dusk::scene {
 
 struct SkySettings {
   // gradient: the report's baked gradient; physical: the atmosphere's tables (sky_view.h).
-  enum class Model { kGradient, kPhysical } model = Model::kGradient;
-  std::string dome = "sky_dome", gradient = "sky", stars = "stars";  // assets
+  enum class Model { kGradient, kPhysical } model = Model::kPhysical;
+  std::string dome = "sky_dome", gradient, stars = "stars";  // assets (gradient: the gradient model's)
   std::string atmosphere;  // the physical model's atmosphere asset (readRenderSettings: "atmosphere")
   double airglow = 21.6;  // the physical model's night sky, mag/arcsec2 (V)
   double intensity = 1.0;
