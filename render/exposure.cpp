@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dusk/error.h"
@@ -21,7 +22,7 @@ ExposureSettings readExposure(const ConfigMap& r) {
       e.stops = r.number("exposure", -20, 20);
       return e;
     } catch (const Error&) {
-      throw r.error("exposure", "expected a number of stops in -20..20, auto, {ev100: N} or {auto: true, compensation: stops, min_ev100: N}");
+      throw r.error("exposure", "expected a number of stops in -20..20, auto, {ev100: N} or {auto: true, compensation: stops, min_ev100: N, smoothing: frames}");
     }
   }
   const ConfigMap m = r.map("exposure");
@@ -35,6 +36,7 @@ ExposureSettings readExposure(const ConfigMap& r) {
   e.mode = ExposureSettings::Mode::kAuto;
   e.compensation = m.number("compensation", -10, 10, 1.0);
   e.min_ev100 = m.number("min_ev100", -20, 30, -8.0);
+  e.smoothing = m.number("smoothing", 0, 8, 0.5);
   m.finish();
   return e;
 }
@@ -42,9 +44,9 @@ ExposureSettings readExposure(const ConfigMap& r) {
 FieldSpec exposureSpec() {
   FieldSpec f = fieldSpec("exposure", FieldType::kString, "",
                           "the previews' exposure: a number of stops (scene units), {ev100: N}, or auto / {auto: true, compensation: stops, "
-                          "min_ev100: N} (metered, frame-independent; sky.model: physical); the EXR stays absolute");
+                          "min_ev100: N, smoothing: frames} (metered, frame-independent; sky.model: physical); the EXR stays absolute");
   f.fallback = 0.0;
-  f.default_doc = "`0.0` (stops)";
+  f.default_doc = "`auto` with the physical sky, `0.0` (stops) with the gradient";
   return f;
 }
 
@@ -58,6 +60,7 @@ nlohmann::json exposureJsonSchema() {
              {"properties",
               {{"auto", {{"const", true}}},
                {"compensation", {{"type", "number"}, {"minimum", -10}, {"maximum", 10}}},
+               {"smoothing", {{"type", "number"}, {"minimum", 0}, {"maximum", 8}}},
                {"min_ev100", {{"type", "number"}, {"minimum", -20}, {"maximum", 30}}}}},
              {"required", {"auto"}},
              {"additionalProperties", false}}}}};
@@ -65,5 +68,25 @@ nlohmann::json exposureJsonSchema() {
 
 double exposureScale(double ev100) { return 1.0 / (1.2 * std::exp2(ev100)); }
 double ev100OfLuminance(double luminance) { return std::log2(luminance * 100.0 / 12.5); }
+
+double heldEv100(double ev100, double min_ev100) { return min_ev100 + std::log2(1.0 + std::exp2(ev100 - min_ev100)); }
+
+double smoothedReading(const std::function<double(double)>& reading, int frame, double sigma) {
+  if (sigma <= 0.0) return reading(static_cast<double>(frame));
+  // Weighted least squares of y = a + b k + c k^2; with weights symmetric in k the odd sums vanish
+  // and a = (S4 T0 - S2 T2) / (S0 S4 - S2^2), Sn = sum w k^n, Tn = sum w k^n y.
+  const int reach = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  double s0 = 0.0, s2 = 0.0, s4 = 0.0, t0 = 0.0, t2 = 0.0;
+  for (int k = -reach; k <= reach; ++k) {
+    const double w = std::exp(-0.5 * k * k / (sigma * sigma)), y = reading(static_cast<double>(frame + k)), k2 = double(k) * k;
+    s0 += w;
+    s2 += w * k2;
+    s4 += w * k2 * k2;
+    t0 += w * y;
+    t2 += w * k2 * y;
+  }
+  const double det = s0 * s4 - s2 * s2;
+  return det > 1e-12 * s0 * s4 ? (s4 * t0 - s2 * t2) / det : t0 / s0;
+}
 
 }  // namespace dusk::render

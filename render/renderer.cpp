@@ -62,10 +62,6 @@ gl::Texture volumeTexture(const gl::GlApi& gl, const std::vector<glm::vec3>& tex
   return t;
 }
 
-// Auto exposure's smoothing over neighbouring frames (exposure.h).
-constexpr int kMeterReach = 4;
-constexpr double kMeterSigma = 1.5;
-
 double elapsedMs(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -376,15 +372,11 @@ std::optional<double> Renderer::frameEv100(int frame) const {
   const ExposureSettings& e = settings_.exposure;
   if (e.mode == ExposureSettings::Mode::kStops) return std::nullopt;
   if (e.mode == ExposureSettings::Mode::kEv100) return e.ev100;
-  // A Gaussian over the readings at this frame's time and its neighbours' (sigma 1.5 frames), each
-  // held at the camera's limit first, so that the night's depth does not pull the dusk's exposure.
-  double sum = 0.0, weights = 0.0;
-  for (int k = -kMeterReach; k <= kMeterReach; ++k) {
-    const double w = std::exp(-0.5 * k * k / (kMeterSigma * kMeterSigma));
-    sum += w * std::max(meteredEv100(static_cast<double>(frame + k)), e.min_ev100);
-    weights += w;
-  }
-  return std::max(sum / weights - e.compensation, e.min_ev100);
+  // The readings at this frame's time and its neighbours', compensated and each held at the
+  // camera's limit first, so that the night's depth does not pull the dusk's exposure, smoothed
+  // (exposure.h).
+  const double ev = smoothedReading([&](double t) { return heldEv100(meteredEv100(t) - e.compensation, e.min_ev100); }, frame, e.smoothing);
+  return std::max(ev, e.min_ev100);
 }
 
 double Renderer::meteredEv100(double t) const {
@@ -394,12 +386,13 @@ double Renderer::meteredEv100(double t) const {
   const sequence::CameraPose pose = gpu_->camera.at(t);
   const light::Sun sun = light::sunAt(s.sun, s.timeline.at(t));
   const double r = p.bottom_radius + std::clamp(pose.position.y, 1.0, p.top_radius - p.bottom_radius - 1.0);
-  // A coarse sky-view table (16x16 a half): the meter's reading, not the picture.
+  // A coarser sky-view table (32x32 a half, 32 steps): the meter's reading, not the picture.
   const atmosphere::SkyView view = atmosphere::computeSkyView(p, atmosphere_->transmittance, atmosphere_->multiple_scattering, r,
-                                                              sun.direction.y, 1, &atmosphere_->irradiance, 16, 16, 16);
+                                                              sun.direction.y, 1, &atmosphere_->irradiance, 32, 32, 32);
   const double night = light::luminanceOfMagnitude(s.sky.airglow), theta_h = atmosphere::skyViewHorizon(p, r);
   const double aspect = static_cast<double>(s.width) / s.height, tan_x = std::tan(0.5 * pose.fov_deg * std::numbers::pi / 180.0);
   const glm::dvec2 sun_h(sun.direction.x, sun.direction.z);
+  const bool water = !s.water.normals.empty();
   double log_sum = 0.0;
   const int nx = 16, ny = 9;
   for (int j = 0; j < ny; ++j) {
@@ -410,9 +403,15 @@ double Renderer::meteredEv100(double t) const {
       const double phi = glm::length(h) < 1e-9 || glm::length(sun_h) < 1e-9
                              ? 0.0
                              : std::acos(std::clamp(glm::dot(glm::normalize(h), glm::normalize(sun_h)), -1.0, 1.0));
-      const atmosphere::SkyLight l = view.light(d.y, phi);
-      double y = atmosphere::kSolarIlluminance * atmosphere::luminance(l.radiance(p, glm::dot(d, sun.direction)));
-      if (std::acos(std::clamp(d.y, -1.0, 1.0)) < theta_h) y += night * atmosphere::luminance(l.transmittance);
+      // Below the horizon a scene with water sees the sea: the sky mirrored, times the water's
+      // Fresnel reflectance (Schlick, n = 1.33), which goes to 1 at grazing angles.
+      const bool sea = water && d.y < 0.0;
+      const glm::dvec3 seen = sea ? glm::dvec3(d.x, -d.y, d.z) : d;
+      const double fresnel = sea ? 0.02 + 0.98 * std::pow(1.0 - std::abs(d.y), 5.0) : 1.0;
+      const atmosphere::SkyLight l = view.light(seen.y, phi);
+      double y = atmosphere::kSolarIlluminance * atmosphere::luminance(l.radiance(p, glm::dot(seen, sun.direction)));
+      if (std::acos(std::clamp(seen.y, -1.0, 1.0)) < theta_h) y += night * atmosphere::luminance(l.transmittance);
+      y *= fresnel;
       log_sum += std::log(std::max(y, 1e-12));
     }
   }

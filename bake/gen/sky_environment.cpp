@@ -92,6 +92,44 @@ size_t countOf(const Params& p) {
 }
 
 // One HDRI of the sky for the sun at `sun`, seen from radius r.
+// The sun's limb-darkened disc, splatted: points spread evenly over the disc's area (rings of equal
+// area), each carrying its share of the sun's light through the air along its own direction, added
+// to the pixel it falls in as irradiance over the pixel's solid angle. The disc's light is then the
+// direct sun's at any width: spread over the pixels it covers when it is wider than one (2048 and
+// up), in one pixel's worth when it is narrower, where point-sampling the pixels' centres would
+// miss it or catch it whole depending on where it falls.
+void addSunDisc(Image& img, const AtmosphereTables& a, double r, const glm::dvec3& to_sun) {
+  const atmosphere::Parameters& p = a.parameters;
+  const double alpha = p.sun_angular_radius;
+  const double pixel = 2.0 * kPi / img.width;
+  // Enough points for four a pixel across the disc, and at least 32 x 64.
+  const int rings = std::max(32, static_cast<int>(std::ceil(4.0 * alpha / pixel))), around = 2 * rings;
+  const glm::dvec3 side = glm::normalize(glm::cross(to_sun, std::abs(to_sun.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
+  const glm::dvec3 up = glm::cross(side, to_sun);
+  // Per unit solar irradiance: the points' shares of the limb-darkened disc's light sum to 1.
+  const double norm = 1.0 - kLimbDarkening / 3.0;
+  for (int i = 0; i < rings; ++i) {
+    const double rho = std::sqrt((i + 0.5) / rings);  // 0 at the centre, 1 at the limb
+    const double limb = 1.0 - kLimbDarkening * (1.0 - std::sqrt(1.0 - rho * rho));
+    const double share = limb / norm / (static_cast<double>(rings) * around);
+    for (int j = 0; j < around; ++j) {
+      const double theta = 2.0 * kPi * (j + 0.5) / around, angle = rho * alpha;
+      const glm::dvec3 d = glm::normalize(to_sun * std::cos(angle) + (side * std::cos(theta) + up * std::sin(theta)) * std::sin(angle));
+      if (atmosphere::rayHitsGround(p, r, d.y)) continue;
+      const double elevation = std::asin(std::clamp(d.y, -1.0, 1.0));
+      double azimuth = std::atan2(d.x, -d.z);
+      if (azimuth < 0.0) azimuth += 2.0 * kPi;
+      const int x = std::min(img.width - 1, static_cast<int>(azimuth / (2.0 * kPi) * img.width));
+      const int y = std::clamp(static_cast<int>((0.5 * kPi - elevation) / kPi * img.height), 0, img.height - 1);
+      const double top = 0.5 * kPi - kPi * y / img.height, bottom = 0.5 * kPi - kPi * (y + 1) / img.height;
+      const double solid_angle = pixel * (std::sin(top) - std::sin(bottom));
+      const glm::dvec3 l = atmosphere::transmittanceToTop(p, a.transmittance, r, d.y) * (share / solid_angle * atmosphere::kSolarIlluminance);
+      float* out = &img.pixels[(static_cast<size_t>(y) * img.width + x) * 3];
+      for (int c = 0; c < 3; ++c) out[c] += static_cast<float>(l[c]);
+    }
+  }
+}
+
 Image environment(const AtmosphereTables& a, double r, const SunPosition& sun, int width, bool disc, int jobs) {
   const atmosphere::Parameters& p = a.parameters;
   const double mu_s = std::sin(sun.elevation * kDeg);
@@ -99,9 +137,6 @@ Image environment(const AtmosphereTables& a, double r, const SunPosition& sun, i
   const int height = width / 2;
   const glm::dvec3 to_sun(std::cos(sun.elevation * kDeg) * std::sin(sun.azimuth * kDeg), std::sin(sun.elevation * kDeg),
                           -std::cos(sun.elevation * kDeg) * std::cos(sun.azimuth * kDeg));
-  const double alpha = p.sun_angular_radius, cos_alpha = std::cos(alpha);
-  // The disc's centre radiance per unit solar irradiance: E = integral of L over the disc.
-  const double disc_center = 1.0 / (kPi * alpha * alpha * (1.0 - kLimbDarkening / 3.0));
   Image img;
   img.width = width;
   img.height = height;
@@ -109,24 +144,16 @@ Image environment(const AtmosphereTables& a, double r, const SunPosition& sun, i
   img.pixels.resize(img.pixelCount() * 3);
   parallelFor(static_cast<size_t>(height), jobs, [&](size_t row) {
     const double elevation = (90.0 - 180.0 * (static_cast<double>(row) + 0.5) / height) * kDeg;
-    const double mu = std::sin(elevation), cos_e = std::cos(elevation);
+    const double mu = std::sin(elevation);
     for (int x = 0; x < width; ++x) {
       const double azimuth = 2.0 * kPi * (x + 0.5) / width;
       glm::dvec3 l = view.radiance(mu, azimuth - sun.azimuth * kDeg);
-      if (disc) {
-        const glm::dvec3 d(cos_e * std::sin(azimuth), mu, -cos_e * std::cos(azimuth));
-        const double c = glm::dot(d, to_sun);
-        if (c > cos_alpha && !atmosphere::rayHitsGround(p, r, mu)) {
-          const double rho = std::acos(std::min(c, 1.0)) / alpha;  // 0 at the centre, 1 at the limb
-          const double limb = 1.0 - kLimbDarkening * (1.0 - std::sqrt(std::max(0.0, 1.0 - rho * rho)));
-          l += atmosphere::transmittanceToTop(p, a.transmittance, r, mu) * disc_center * limb;
-        }
-      }
       l *= atmosphere::kSolarIlluminance;
       float* out = &img.pixels[(row * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3];
       for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(l[c]);
     }
   });
+  if (disc) addSunDisc(img, a, r, to_sun);
   const glm::dvec3 direct = atmosphere::transmittanceToSun(p, a.transmittance, r, mu_s) * atmosphere::kSolarIlluminance;
   const auto e = static_cast<float>(atmosphere::kSolarIlluminance);
   img.attributes = {{"generator", std::string("sky_environment")},
@@ -145,7 +172,7 @@ Image environment(const AtmosphereTables& a, double r, const SunPosition& sun, i
 Generator skyEnvironmentGenerator() {
   Generator g;
   g.name = "sky_environment";
-  g.version = 1;
+  g.version = 2;  // 2: the sun's disc splatted (its light kept at any width)
   g.summary = "Equirectangular HDRIs of the physical sky (radiance, cd/m2) for other engines, one per sun elevation or UTC instant, from an atmosphere asset.";
   g.params = skyEnvironmentSchema().specs();
   g.outputs = [](const Params& p) { return outputNames(countOf(p)); };

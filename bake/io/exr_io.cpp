@@ -122,8 +122,16 @@ void describe(const std::filesystem::path& path, const Image& image, const ExrOp
   header = Imf::Header(display_window, data_window);
   header.compression() = compressionFor(options.compression, path);
   if (options.zip_level >= 0) header.zipCompressionLevel() = options.zip_level;
-  // OpenEXR converts between pixel types only when reading, so half data is converted here.
-  if (options.half) halves.assign(image.pixels.begin(), image.pixels.end());
+  // OpenEXR converts between pixel types only when reading, so half data is converted here. Finite
+  // values beyond half's range (the sun's disc, 1e9 cd/m2) are held at its largest, 65504: a
+  // conversion would make them infinite, which readers average and filter into NaN and inf.
+  if (options.half) {
+    halves.resize(image.pixels.size());
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+      const float v = image.pixels[i];
+      halves[i] = std::isfinite(v) ? std::clamp(v, -65504.0f, 65504.0f) : v;
+    }
+  }
   const Imf::PixelType type = options.half ? Imf::HALF : Imf::FLOAT;
   const size_t value_size = options.half ? sizeof(Imath::half) : sizeof(float);
   const char* base = options.half ? reinterpret_cast<const char*>(halves.data()) : reinterpret_cast<const char*>(image.pixels.data());

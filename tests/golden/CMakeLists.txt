@@ -9,3 +9,9 @@ add_golden_test(NAME render_motion_blur CONFIG scene.yaml THRESHOLDS thresholds.
 add_golden_test(NAME render_depth_of_field CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_post CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
 add_golden_test(NAME render_post_styles CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+# The physical sky (issue 13): noon, 6 degrees, sunset, -6 and -12 degrees, a hazy afternoon, and
+# the HDRI for other engines at sun 10 degrees (with the atmosphere's tables it bakes).
+add_golden_test(NAME render_physical_noon CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_physical_twilight CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME render_physical_hazy CONFIG scene.yaml THRESHOLDS thresholds.txt RENDER)
+add_golden_test(NAME sky_hdri CONFIG scene.yaml)

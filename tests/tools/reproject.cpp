@@ -1,5 +1,6 @@
-// dusk_test_reproject --log-average A.exr: exp(mean(log(max(luminance, 1e-6)))) of A's R, G, B
-// (Rec.709 weights): a frame's log-average luminance.
+// dusk_test_reproject --log-average A.exr [B.exr ...]: per file, a line of exp(mean(log(max(
+// luminance, 1e-6)))) of its R, G, B (Rec.709 weights), a frame's log-average luminance; the
+// mean luminance; and its dusk:exposure_scale (1 without one).
 //
 // dusk_test_reproject --motion A.exr B.exr: checks A's forward motion vectors (forward.u/v,
 // pixels, y up) against the motion of each terrain pixel of A into B computed here from A's Z and
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <variant>
 #include <glm/glm.hpp>
 
 #include "dusk/error.h"
@@ -89,7 +91,18 @@ int logAverage(const Image& a) {
     const float* px = &a.pixels[p * nc];
     sum += std::log(std::max(0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b], 1e-6));
   }
-  std::printf("%.6f\n", std::exp(sum / static_cast<double>(a.pixelCount())));
+  double mean = 0;
+  for (size_t p = 0; p < a.pixelCount(); ++p) {
+    const float* px = &a.pixels[p * nc];
+    mean += 0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b];
+  }
+  double scale = 1.0;
+  for (const char* key : {"exposure_scale", "dusk:exposure_scale"}) {
+    auto it = a.attributes.find(key);
+    if (it != a.attributes.end() && std::holds_alternative<float>(it->second)) scale = std::get<float>(it->second);
+  }
+  const double n = static_cast<double>(a.pixelCount());
+  std::printf("%.9g %.9g %.9g\n", std::exp(sum / n), mean / n, scale);
   return 0;
 }
 
@@ -138,13 +151,16 @@ int residual(const Image& a, const Image& b) {
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
-    if (argc == 3 && mode == "--log-average") return logAverage(dusk::io::readExr(argv[2]));
+    if (argc >= 3 && mode == "--log-average") {
+      for (int i = 2; i < argc; ++i) logAverage(dusk::io::readExr(argv[i]));
+      return 0;
+    }
     if (argc == 4 && mode == "--motion") return motionCheck(dusk::io::readExr(argv[2]), dusk::io::readExr(argv[3]));
     if (argc == 3 && mode.rfind("--", 0) != 0) return residual(dusk::io::readExr(argv[1]), dusk::io::readExr(argv[2]));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dusk_test_reproject: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr | --log-average A.exr\n");
+  std::fprintf(stderr, "usage: dusk_test_reproject [--motion] A.exr B.exr | --log-average A.exr [B.exr ...]\n");
   return 2;
 }

@@ -151,6 +151,28 @@ TEST(RenderSettings, ExposureAndThePhysicalSky) {
   EXPECT_DOUBLE_EQ(ev100OfLuminance(4096.0), 15.0);
 }
 
+// Auto exposure's smoothing: a local quadratic keeps ramps and bends exactly (a sunset's EV falls
+// ever faster; a weighted mean would pull it toward the night), and halves a frame-to-frame jitter.
+TEST(RenderSettings, AutoExposureSmoothingKeepsRampsAndDampsJitter) {
+  const auto ramp = [](double t) { return 15.0 - 0.5 * t; };
+  const auto bend = [](double t) { return 15.0 - 0.05 * t * t; };
+  for (double sigma : {0.5, 1.5, 3.0}) {
+    EXPECT_NEAR(smoothedReading(ramp, 7, sigma), ramp(7), 1e-9) << sigma;
+    EXPECT_NEAR(smoothedReading(bend, 7, sigma), bend(7), 1e-9) << sigma;
+  }
+  const auto jitter = [&](double t) { return ramp(t) + (static_cast<int>(t) % 2 == 0 ? 0.5 : -0.5); };
+  EXPECT_EQ(smoothedReading(jitter, 8, 0.0), jitter(8));
+  EXPECT_LT(std::abs(smoothedReading(jitter, 8, 1.5) - ramp(8)), 0.25);
+  // The soft floor: the reading well above the limit, the limit well below it, smooth between.
+  EXPECT_NEAR(heldEv100(12.0, -8.0), 12.0, 1e-5);
+  EXPECT_NEAR(heldEv100(-20.0, -8.0), -8.0, 1e-3);
+  EXPECT_NEAR(heldEv100(-8.0, -8.0), -7.0, 1e-12);
+  const std::string physical = "  terrain: {}\n  sky: {}\n";
+  EXPECT_EQ(read(physical + "  exposure: {auto: true, smoothing: 0}\n").exposure.smoothing, 0.0);
+  EXPECT_EQ(read(physical).exposure.smoothing, 0.5);
+  EXPECT_THAT(errorOf(physical + "  exposure: {auto: true, smoothing: 9}\n"), HasSubstr("render.exposure.smoothing: expected a finite number in 0..8, got 9"));
+}
+
 TEST(RenderSettings, CrossKeyRules) {
   const std::string g = kGroups;
   EXPECT_THAT(errorOf(g + "  resolution: [320.5, 180]\n"), HasSubstr("render.resolution: expected whole pixels"));

@@ -1,4 +1,5 @@
 // The sky_environment generator: orientation, determinism, the u = 0/1 seam, attributes and bad input.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,6 +88,32 @@ TEST(SkyEnvironment, TheSunsBrightestPixelIsAtItsAzimuthAndElevation) {
     // Toward the sun brighter than away from it, at the sun's elevation.
     const int away = (bx + img.width / 2) % img.width;
     EXPECT_GT(luminance(img, (bx + 6) % img.width, by), 1.5f * luminance(img, away, by));
+  }
+}
+
+// The disc's light (the image with the disc less the one without, integrated over the pixels'
+// solid angles) is the direct sun's irradiance (the attribute, from the transmittance table) at
+// any width: the disc spans about 3 pixels across at 2048, and is a fraction of one at 128.
+TEST(SkyEnvironment, TheDiscCarriesTheDirectSunsLightAtAnyWidth) {
+  for (int width : {128, 512, 2048}) {
+    test::TempDir dir;
+    const std::string yaml = fmt::format("sun_elevations: [23]\nsun_azimuth: 131\nwidth: {}\n", width);
+    const Image with = io::readExr(bake(yaml + "sun_disc: true\n", dir / "with").at(0));
+    const Image without = io::readExr(bake(yaml, dir / "without").at(0));
+    glm::dvec3 light(0.0);
+    const double pi = 3.14159265358979323846;
+    for (int y = 0; y < with.height; ++y) {
+      const double top = 0.5 * pi - pi * y / with.height, bottom = 0.5 * pi - pi * (y + 1) / with.height;
+      const double solid_angle = 2.0 * pi / with.width * (std::sin(top) - std::sin(bottom));
+      for (int x = 0; x < with.width; ++x) {
+        for (int c = 0; c < 3; ++c) {
+          const size_t k = (static_cast<size_t>(y) * with.width + x) * 3 + c;
+          light[c] += (static_cast<double>(with.pixels[k]) - without.pixels[k]) * solid_angle;
+        }
+      }
+    }
+    const glm::vec3 direct = std::get<glm::vec3>(with.attributes.at("sun_irradiance"));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(light[c] / direct[c], 1.0, 0.01) << "width " << width << " channel " << c;
   }
 }
 
