@@ -26,6 +26,10 @@ glm::dvec3 sampled(const Table& t, double u, double v) {
 
 double skyViewHorizon(const Parameters& p, double r) { return kPi - std::asin(std::clamp(p.bottom_radius / r, 0.0, 1.0)); }
 double skyViewRow(double theta, double theta_h) { return theta < theta_h ? aboveRow(theta, theta_h) : belowRow(theta, theta_h); }
+double skyViewZenith(bool above, double x, double theta_h) {
+  // The horizon rows look just past it, on their own side.
+  return above ? std::min(aboveZenith(x, theta_h), theta_h - 1e-6) : std::max(belowZenith(x, theta_h), theta_h + 1e-6);
+}
 
 SkyView computeSkyView(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu_s, int jobs,
                        const Table* ground_irradiance, int width, int height, int steps) {
@@ -43,9 +47,7 @@ SkyView computeSkyView(const Parameters& p, const Table& transmittance, const Sc
     const int y = static_cast<int>(row) % height;
     SkyView::Half& half = above ? view.above : view.below;
     const double x = static_cast<double>(y) / (height - 1);
-    double theta = above ? aboveZenith(x, theta_h) : belowZenith(x, theta_h);
-    // The horizon rows look just past it, on their own side.
-    theta = above ? std::min(theta, theta_h - 1e-6) : std::max(theta, theta_h + 1e-6);
+    const double theta = skyViewZenith(above, x, theta_h);
     const double mu = std::cos(theta), sin_v = std::sin(theta);
     for (int i = 0; i < width; ++i) {
       const double phi = kPi * i / (width - 1);

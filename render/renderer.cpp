@@ -386,9 +386,9 @@ double Renderer::meteredEv100(double t) const {
   const sequence::CameraPose pose = gpu_->camera.at(t);
   const light::Sun sun = light::sunAt(s.sun, s.timeline.at(t));
   const double r = p.bottom_radius + std::clamp(pose.position.y, 1.0, p.top_radius - p.bottom_radius - 1.0);
-  // A coarser sky-view table (32x32 a half, 32 steps): the meter's reading, not the picture.
+  // A coarse sky-view table (16x16 a half, 16 steps): the meter's reading, not the picture.
   const atmosphere::SkyView view = atmosphere::computeSkyView(p, atmosphere_->transmittance, atmosphere_->multiple_scattering, r,
-                                                              sun.direction.y, 1, &atmosphere_->irradiance, 32, 32, 32);
+                                                              sun.direction.y, 2, &atmosphere_->irradiance, 16, 16, 16);
   const double night = light::luminanceOfMagnitude(s.sky.airglow), theta_h = atmosphere::skyViewHorizon(p, r);
   const double aspect = static_cast<double>(s.width) / s.height, tan_x = std::tan(0.5 * pose.fov_deg * std::numbers::pi / 180.0);
   const glm::dvec2 sun_h(sun.direction.x, sun.direction.z);

@@ -76,6 +76,29 @@ passes = ", ".join(f"{k} {v['gl']:.1f} ms GL / {v['wall']:.1f} ms wall" for k, v
 print(f"  per frame: {passes}; read-back {t['readback']:.1f} ms; "
       f"CPU-side work {t['cpu']:.1f} ms = {100 * t['cpu'] / t['total']:.1f}% of {t['total']:.1f} ms (target < 10%)")
 PY
+  # The physical sky (the default) against the report's gradient sky at 1280x720: the sky pass, the
+  # reflection (which draws the sky first and computes the frame's sky-view table), the CPU side
+  # (aerial perspective, the exposure meter) and the whole frame. Target: the sky plus aerial
+  # perspective at most 1.5x the gradient sky pass.
+  printf 'bake:\n  sky: {generator: sky_gradient}\n' > "$tmp/gradient.yaml"
+  sed -n '/^bake:/,$p' configs/island.yaml | sed 1d | sed -e 's/  sky: {dome: sky_dome,/  sky: {model: gradient, dome: sky_dome,/' -e 's/  exposure: auto.*/  exposure: 0.0/' >> "$tmp/gradient.yaml"
+  grep -q "model: gradient" "$tmp/gradient.yaml"
+  "$dusk" --cache "$tmp/cache" bake "$tmp/gradient.yaml" -q
+  for scene in configs/island.yaml "$tmp/gradient.yaml"; do
+    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$(realpath "$OLDPWD/$scene" 2>/dev/null || echo "$scene")" --frames 0-47x2 \
+      --resolution 1280x720 --json --progress never) > "$tmp/sky_$(basename "$scene" .yaml).json"
+  done
+  python3 - "$tmp/sky_island.json" "$tmp/sky_gradient.json" <<'PY'
+import json, sys
+phys, grad = (json.load(open(p))["per_frame_ms"] for p in sys.argv[1:3])
+def part(t, k): return t["passes"][k]["wall"]
+extra = phys["total"] - grad["total"]
+print(f"  physical sky: sky pass {part(phys, 'sky'):.1f} ms, reflection {part(phys, 'reflection'):.1f} ms, CPU side {phys['cpu']:.1f} ms, "
+      f"frame {phys['total']:.0f} ms; gradient sky: sky pass {part(grad, 'sky'):.1f} ms, reflection {part(grad, 'reflection'):.1f} ms, "
+      f"frame {grad['total']:.0f} ms")
+print(f"  the physical sky and aerial perspective cost {part(grad, 'sky') + extra:.1f} ms a frame = "
+      f"{(part(grad, 'sky') + extra) / part(grad, 'sky'):.2f}x the gradient sky pass (target <= 1.5x)")
+PY
   # Peak memory of a 1920x1080 frame; terrain from a 4096² heightmap (0.5 m texels) against the
   # default 1024² (2 m texels): the same island with 16x the samples, drawn at the same world
   # detail (LOD stride 8 instead of 2: 4 m quads at level 0).
@@ -112,7 +135,7 @@ print(f"  accumulation: 8 samples {eight['total']:.0f} ms a frame vs 1 sample {o
 PY
   # Every post effect's time at 1280x720, and the separable glow against the single-pass N² glow
   # of the same radius (target: at least 5x faster).
-  sed -e 's/^  resolution: \[960, 540\].*/  resolution: [960, 540]\n  post: [{effect: glow, radius: 8.0}, {effect: glow_single, radius: 8.0}, {effect: depth_of_field}, {effect: ghosting}, {effect: edges}, {effect: underwater}, {effect: exposure, auto: 1.0}]/' \
+  sed -e 's/^  resolution: \[960, 540\].*/  resolution: [960, 540]\n  post: [{effect: glow, radius: 8.0}, {effect: glow_single, radius: 8.0}, {effect: depth_of_field}, {effect: ghosting}, {effect: edges}, {effect: underwater}]/' \
     configs/island.yaml > "$tmp/post.yaml"
   grep -q "effect: glow_single" "$tmp/post.yaml"
   (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$tmp/post.yaml" --frames 8-40x8 --resolution 1280x720 --json --progress never 2>/dev/null) > "$tmp/post.json"

@@ -1,16 +1,16 @@
 #version 450 core
 // The physical sky (sky.model: physical): the sky-view table of the frame's sun
-// (dusk/atmosphere/sky_view.h: Hillaire 2020's table with Bruneton's split, so the phase functions
-// are applied here, per pixel), the sun's limb-darkened disc, and the stars and the night sky's
-// airglow, all seen through the air's transmittance along the view; the planar clouds over them
+// (dusk/atmosphere/sky_view.h: Hillaire 2020's table with Bruneton's split; the Rayleigh phase is
+// applied per texel, the Mie phase here, per pixel, for a sharp aureole), the sun's limb-darkened
+// disc through the air's transmittance toward the sun, and the stars and the night sky's airglow
+// through the transmittance's luminance along the view; the planar clouds over them
 // (common/clouds.glsl, lit by the physical sun and sky). Radiance in cd/m2.
 #include "common/sky.glsl"
 #include "common/clouds.glsl"
 in vec3 direction;
-uniform sampler2D sky_rayleigh;       // per unit solar irradiance, without the phase functions
-uniform sampler2D sky_mie;
-uniform sampler2D sky_rest;           // multiple scattering and the ground
-uniform sampler2D sky_transmittance;  // along the view
+uniform sampler2D sky_light;          // per unit solar irradiance: Rayleigh (phase applied), multiple scattering, the ground; a: transmittance
+uniform sampler2D sky_mie;            // Mie single scattering without its phase
+uniform vec3 sun_transmittance;       // toward the sun, from the camera
 uniform sampler2D stars;              // cd/m2
 uniform vec3 sun_direction;
 uniform vec3 sun_color;               // the sun's and the sky's light on the clouds (light::Sun)
@@ -24,11 +24,12 @@ uniform float solar_illuminance;      // lx
 uniform float sun_angular_radius;     // radians
 uniform float limb_darkening;         // linear law coefficient u
 uniform float night_luminance;        // cd/m2
+uniform bool stars_visible;           // false with the sun above the horizon, where the stars add under 0.1% to any pixel
 out vec4 fragment;
 
-float rayleighPhase(float nu) { return 3.0 / (16.0 * PI) * (1.0 + nu * nu); }
 float miePhase(float g, float nu) {
-  return 3.0 / (8.0 * PI) * (1.0 - g * g) * (1.0 + nu * nu) / ((2.0 + g * g) * pow(1.0 + g * g - 2.0 * g * nu, 1.5));
+  float k = 1.0 + g * g - 2.0 * g * nu;
+  return 3.0 / (8.0 * PI) * (1.0 - g * g) * (1.0 + nu * nu) / ((2.0 + g * g) * k * sqrt(k));
 }
 
 void main() {
@@ -42,15 +43,14 @@ void main() {
   vec2 uv = vec2((0.5 + phi / PI * (view_size.x - 1.0)) / view_size.x,
                  ((above ? 0.0 : view_size.y) + 0.5 + x * (view_size.y - 1.0)) / (2.0 * view_size.y));
   float nu = dot(d, sun_direction);
-  vec3 color = solar_illuminance * (texture(sky_rayleigh, uv).rgb * rayleighPhase(nu) + texture(sky_mie, uv).rgb * miePhase(mie_g, nu) +
-                                    texture(sky_rest, uv).rgb);
+  vec4 light = texture(sky_light, uv);
+  vec3 color = solar_illuminance * (light.rgb + texture(sky_mie, uv).rgb * miePhase(mie_g, nu));
   if (above) {
-    vec3 t = texture(sky_transmittance, uv).rgb;
-    color += t * (texture(stars, equirect(d)).rgb + night_luminance);
-    float rho = acos(min(nu, 1.0)) / sun_angular_radius;  // 0 at the disc's centre, 1 at its limb
+    color += light.a * ((stars_visible ? texture(stars, equirect(d)).rgb : vec3(0.0)) + night_luminance);
+    float rho = nu > cos(sun_angular_radius) ? acos(min(nu, 1.0)) / sun_angular_radius : 1.0;  // 0 at the disc's centre, 1 at its limb
     if (rho < 1.0) {
       float center = solar_illuminance / (PI * sun_angular_radius * sun_angular_radius * (1.0 - limb_darkening / 3.0));
-      color += t * center * (1.0 - limb_darkening * (1.0 - sqrt(1.0 - rho * rho)));
+      color += sun_transmittance * center * (1.0 - limb_darkening * (1.0 - sqrt(1.0 - rho * rho)));
     }
   }
   fragment = vec4(withClouds(color, d, camera_position, sun_direction, sun_color, ambient), 1.0);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "dusk/atmosphere/sky_view.h"
@@ -20,21 +21,45 @@ namespace dusk::scene {
 namespace {
 
 constexpr double kLimbDarkening = 0.6;  // the sun's linear limb darkening (as sky_environment's)
-// The frame's sky-view table: 32 azimuths (5.6 degrees apart: the phases, applied per pixel, carry
-// the sharp part) by 64 rows a half (crowded at the horizon).
-// 32 steps a ray (0.2% from a brute-force single scattering, test_atmosphere.cpp).
-constexpr int kViewWidth = 32, kViewHeight = 64, kViewSteps = 32;
+// The frame's sky-view table: 32 azimuths (5.6 degrees apart: the Mie phase, applied per pixel,
+// carries the sharp part) by 48 rows a half (crowded at the horizon), 20 steps a ray (under 0.5% from
+// the brute-force single scattering, test_atmosphere.cpp); about 10 ms of CPU a frame.
+constexpr int kViewWidth = 32, kViewHeight = 48, kViewSteps = 20;
 
-// A sky-view half pair stacked into one texture: the half above the horizon in rows 0..h-1.
-gl::Texture stacked(const gl::GlApi& gl, const atmosphere::Table& above, const atmosphere::Table& below) {
-  Image img;
-  img.width = above.width;
-  img.height = above.height + below.height;
-  img.channels = {"R", "G", "B"};
-  for (const atmosphere::Table* t : {&above, &below}) {
-    for (const glm::vec3& v : t->texels) img.pixels.insert(img.pixels.end(), {v.x, v.y, v.z});
+// The sky-view table as the shader reads it, the half above the horizon in rows 0..h-1 of each of
+// two RGBA textures: `light` holds the multiple scattering and the ground with the Rayleigh single
+// scattering, its phase applied per texel (smooth, unlike Mie's), and the luminance of the
+// transmittance along the view (for the stars and the airglow); `mie` the Mie single scattering
+// without its phase, applied per pixel for a sharp aureole. Two texture reads a pixel instead of four.
+struct SkyTextures {
+  gl::Texture light, mie;
+};
+SkyTextures skyTextures(const gl::GlApi& gl, const atmosphere::SkyView& view) {
+  const int w = view.above.rest.width, h = view.above.rest.height;
+  const double theta_h = atmosphere::skyViewHorizon(view.p, view.r), sin_s = std::sqrt(std::max(0.0, 1.0 - view.mu_s * view.mu_s));
+  Image light, mie;
+  for (Image* img : {&light, &mie}) {
+    img->width = w;
+    img->height = 2 * h;
+    img->channels = {"R", "G", "B", "A"};
+    img->pixels.reserve(static_cast<size_t>(w) * 2 * h * 4);
   }
-  return gl::texture2D(gl, img, {"R", "G", "B"}, GL_RGBA32F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+  for (const atmosphere::SkyView::Half* half : {&view.above, &view.below}) {
+    for (int y = 0; y < h; ++y) {
+      const double theta = atmosphere::skyViewZenith(half == &view.above, static_cast<double>(y) / (h - 1), theta_h);
+      for (int x = 0; x < w; ++x) {
+        const double phi = std::numbers::pi * x / (w - 1);
+        const double nu = std::cos(theta) * view.mu_s + std::sin(theta) * sin_s * std::cos(phi);
+        const glm::vec3 l = half->rest.at(x, y) + half->rayleigh.at(x, y) * static_cast<float>(atmosphere::rayleighPhase(nu));
+        const float t = static_cast<float>(atmosphere::luminance(glm::dvec3(half->transmittance.at(x, y))));
+        const glm::vec3 m = half->mie.at(x, y);
+        light.pixels.insert(light.pixels.end(), {l.x, l.y, l.z, t});
+        mie.pixels.insert(mie.pixels.end(), {m.x, m.y, m.z, 1.0f});
+      }
+    }
+  }
+  return {gl::texture2D(gl, light, {"R", "G", "B", "A"}, GL_RGBA32F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE),
+          gl::texture2D(gl, mie, {"R", "G", "B", "A"}, GL_RGBA32F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE)};
 }
 
 }  // namespace
@@ -43,9 +68,9 @@ struct SkyPass::Physical {
   std::shared_ptr<const atmosphere::Tables> tables;
   gl::Program program;
   // The sky-view table of the frame drawn last, and what it was computed for.
-  mutable gl::Texture rayleigh, mie, rest, transmittance;
+  mutable SkyTextures view;
   mutable double frame = -1.0, radius = 0.0;
-  mutable glm::dvec3 sun{0.0};
+  mutable glm::dvec3 sun{0.0}, sun_transmittance{0.0};
 };
 
 SkyPass::~SkyPass() = default;
@@ -91,12 +116,10 @@ SkyPass::SkyPass(const gl::GlContext& context, const SkySettings& s, const SkyAs
   setCloudSettings(program_);
   if (s.model == SkySettings::Model::kPhysical) {
     DUSK_CHECK(assets.atmosphere != nullptr, "the physical sky needs the atmosphere's tables");
-    physical_ = std::make_unique<Physical>(Physical{assets.atmosphere, gl::Program(context, "sky.vert", "sky_physical.frag", shader_dir), {}, {}, {}, {}});
+    physical_ = std::make_unique<Physical>(Physical{assets.atmosphere, gl::Program(context, "sky.vert", "sky_physical.frag", shader_dir), {}});
     const atmosphere::Parameters& p = assets.atmosphere->parameters;
-    physical_->program.set("sky_rayleigh", unit::kSkyRayleigh)
+    physical_->program.set("sky_light", unit::kSkyLight)
         .set("sky_mie", unit::kSkyMie)
-        .set("sky_rest", unit::kSkyRest)
-        .set("sky_transmittance", unit::kSkyTransmittance)
         .set("stars", unit::kStars)
         .set("view_size", glm::vec2(static_cast<float>(kViewWidth), static_cast<float>(kViewHeight)))
         .set("mie_g", static_cast<float>(p.mie_g))
@@ -117,10 +140,8 @@ void SkyPass::drawPhysical(const PassView& sample) const {
   if (ph.frame != sample.frame || ph.radius != r) {
     const atmosphere::SkyView view = atmosphere::computeSkyView(p, ph.tables->transmittance, ph.tables->multiple_scattering, r,
                                                                 sample.sun.direction.y, 2, &ph.tables->irradiance, kViewWidth, kViewHeight, kViewSteps);
-    ph.rayleigh = stacked(gl_, view.above.rayleigh, view.below.rayleigh);
-    ph.mie = stacked(gl_, view.above.mie, view.below.mie);
-    ph.rest = stacked(gl_, view.above.rest, view.below.rest);
-    ph.transmittance = stacked(gl_, view.above.transmittance, view.below.transmittance);
+    ph.view = skyTextures(gl_, view);
+    ph.sun_transmittance = atmosphere::transmittanceToSun(p, ph.tables->transmittance, r, sample.sun.direction.y);
     ph.frame = sample.frame;
     ph.radius = r;
     ph.sun = sample.sun.direction;
@@ -128,11 +149,11 @@ void SkyPass::drawPhysical(const PassView& sample) const {
   gl_.UseProgram(ph.program.id());
   ph.program.set("sun_direction", glm::vec3(sample.sun.direction))
       .set("sun_reference", glm::vec3(ph.sun))
-      .set("horizon_zenith", static_cast<float>(atmosphere::skyViewHorizon(p, r)));
-  gl_.BindTextureUnit(unit::kSkyRayleigh, ph.rayleigh.id());
-  gl_.BindTextureUnit(unit::kSkyMie, ph.mie.id());
-  gl_.BindTextureUnit(unit::kSkyRest, ph.rest.id());
-  gl_.BindTextureUnit(unit::kSkyTransmittance, ph.transmittance.id());
+      .set("horizon_zenith", static_cast<float>(atmosphere::skyViewHorizon(p, r)))
+      .set("sun_transmittance", glm::vec3(ph.sun_transmittance))
+      .set("stars_visible", sample.sun.direction.y <= 0.0);
+  gl_.BindTextureUnit(unit::kSkyLight, ph.view.light.id());
+  gl_.BindTextureUnit(unit::kSkyMie, ph.view.mie.id());
   gl_.BindTextureUnit(unit::kStars, stars_.id());
 }
 

@@ -5,9 +5,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <glm/geometric.hpp>
 
 #include "dusk/artifact_sink.h"
+#include "dusk/atmosphere/aerial_perspective.h"
+#include "dusk/atmosphere/sky_view.h"
 #include "dusk/atmosphere/tables.h"
 #include "dusk/config.h"
 #include "dusk/gen/registry.h"
@@ -94,6 +98,33 @@ void BM_AtmosphereTables(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AtmosphereTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The physical sky's CPU work in each rendered frame, at the renderer's sizes (render/scene/sky.cpp,
+// render/renderer.cpp): the sky-view table (32x64 a half, 32 steps a ray) and the aerial
+// perspective's froxels (32x18x32 to 60 km), on 2 threads, the sun at 20 degrees.
+void BM_FrameAtmosphere(benchmark::State& state) {
+  atmosphere::Tables tables;
+  tables.transmittance = atmosphere::computeTransmittance(tables.parameters, 2);
+  tables.multiple_scattering = atmosphere::computeMultipleScattering(tables.parameters, tables.transmittance, 2);
+  tables.irradiance = atmosphere::computeIrradiance(tables.parameters, tables.transmittance, tables.multiple_scattering, 2);
+  const double mu_s = std::sin(20.0 * 3.14159265358979323846 / 180.0), r = tables.parameters.bottom_radius + 150.0;
+  const glm::dvec3 sun(std::sqrt(1.0 - mu_s * mu_s), mu_s, 0.0);
+  std::vector<glm::dvec3> directions;
+  for (int j = 0; j < 18; ++j) {
+    for (int i = 0; i < 32; ++i) directions.push_back(glm::normalize(glm::dvec3((i - 15.5) / 32.0, (j - 8.5) / 32.0 - 0.1, -1.0)));
+  }
+  const std::string part = state.range(0) == 0 ? "sky-view" : "aerial";
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      benchmark::DoNotOptimize(atmosphere::computeSkyView(tables.parameters, tables.transmittance, tables.multiple_scattering, r, mu_s, 2,
+                                                          &tables.irradiance, 32, 64, 32));
+    } else {
+      benchmark::DoNotOptimize(atmosphere::computeAerialPerspective(tables, glm::dvec3(0.0, 150.0, 0.0), directions, 32, 18, sun, 32, 60000.0, 2));
+    }
+  }
+  state.SetLabel(part);
+}
+BENCHMARK(BM_FrameAtmosphere)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Files in a folder, as the store hands them out.
 struct FolderSink : ArtifactSink {

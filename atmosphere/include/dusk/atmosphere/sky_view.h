@@ -37,6 +37,8 @@ inline constexpr int kSkyViewWidth = 64, kSkyViewHeight = 64;  // each half
 // [0, 1] in its half (the mapping above).
 double skyViewHorizon(const Parameters& p, double r);
 double skyViewRow(double theta, double theta_h);
+// The inverse: the zenith angle of row coordinate x in the half above (or below) the horizon.
+double skyViewZenith(bool above, double x, double theta_h);
 
 // Over `jobs` threads; the result does not depend on `jobs`.
 // ground_irradiance: as skyLight's (the ground lit by the sky as well), or null.

@@ -13,7 +13,7 @@
 // auto meters each frame from the scene at its own time and at neighbouring times: at instant t,
 // the log-average luminance of the atmosphere model's view (the sky above the horizon and below it
 // the sea, the sky mirrored with water's Fresnel reflectance, in a scene with water, else the
-// model's sunlit Lambertian ground, through a 32x32 sky-view table) over a 16x9 grid of
+// model's sunlit Lambertian ground, through a coarse sky-view table) over a 16x9 grid of
 // the camera's field of view at t, without the sun's disc; EV100(t) = log2(L_avg x 100 / 12.5)
 // (the reflected-light meter's calibration K = 12.5, ISO 2720), less `compensation`, held at or
 // above `min_ev100` (the camera's longest exposure; default -8, about 25 s at f/1.8 and ISO 6400,

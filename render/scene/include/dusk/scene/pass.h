@@ -33,10 +33,8 @@ inline constexpr int kHeightmap = 6;     // the terrain's heights
 inline constexpr int kBlades = 7;        // the grass blades
 inline constexpr int kWaterNormals = 8;  // the water normals' frames (array)
 inline constexpr int kReflection = 9;    // the water's reflection
-inline constexpr int kSkyRayleigh = 10;  // the physical sky's sky-view table: Rayleigh, Mie, the rest,
-inline constexpr int kSkyMie = 11;       // and the transmittance along the view
-inline constexpr int kSkyRest = 12;
-inline constexpr int kSkyTransmittance = 13;
+inline constexpr int kSkyLight = 10;  // the physical sky's sky-view table: the light with Rayleigh's phase,
+inline constexpr int kSkyMie = 11;    // and Mie's without (render/scene/sky.cpp)
 inline constexpr int kAerialInscatter = 14;      // the frame's aerial perspective (common/aerial.glsl)
 inline constexpr int kAerialTransmittance = 15;
 }  // namespace unit
