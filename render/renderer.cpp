@@ -62,6 +62,45 @@ gl::Texture volumeTexture(const gl::GlApi& gl, const std::vector<glm::vec3>& tex
   return t;
 }
 
+// Auto exposure's meter: the land's albedo (about the terrain materials' grass and rock), and the
+// terrain a ray meets (its normal), marched in steps of two texels through the heightmap's box.
+constexpr double kMeterLandAlbedo = 0.15;
+std::optional<glm::dvec3> terrainNormalAlong(const io::Heightmap& h, const glm::dvec3& eye, const glm::dvec3& d) {
+  if (h.z.empty()) return std::nullopt;
+  const double ts = h.texel_size, cx = 0.5 * (h.width - 1), cz = 0.5 * (h.height - 1);
+  const auto [lo, hi] = std::minmax_element(h.z.begin(), h.z.end());
+  auto height = [&](double x, double z, glm::dvec3* normal) -> std::optional<double> {
+    const double tx = x / ts + cx, tz = z / ts + cz;
+    if (tx < 1.0 || tz < 1.0 || tx > h.width - 2.0 || tz > h.height - 2.0) return std::nullopt;
+    const int i = static_cast<int>(tx), j = static_cast<int>(tz);
+    const double fx = tx - i, fz = tz - j;
+    const double v = (h.at(i, j) * (1 - fx) + h.at(i + 1, j) * fx) * (1 - fz) + (h.at(i, j + 1) * (1 - fx) + h.at(i + 1, j + 1) * fx) * fz;
+    if (normal) *normal = glm::normalize(glm::dvec3(-(h.at(i + 1, j) - h.at(i - 1, j)) / (2 * ts), 1.0, -(h.at(i, j + 1) - h.at(i, j - 1)) / (2 * ts)));
+    return v;
+  };
+  // The stretch of the ray inside the heightmap's box.
+  const double half_x = cx * ts, half_z = cz * ts;
+  double t0 = 0.0, t1 = 1e7;
+  const double lo_c[3] = {-half_x, *lo, -half_z}, hi_c[3] = {half_x, *hi, half_z};
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (eye[a] < lo_c[a] || eye[a] > hi_c[a]) return std::nullopt;
+      continue;
+    }
+    double ta = (lo_c[a] - eye[a]) / d[a], tb = (hi_c[a] - eye[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  for (double t = t0; t <= t1; t += 2.0 * ts) {
+    const glm::dvec3 x = eye + d * t;
+    glm::dvec3 n;
+    const std::optional<double> g = height(x.x, x.z, &n);
+    if (g && x.y <= *g) return n;
+  }
+  return std::nullopt;
+}
+
 double elapsedMs(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -111,6 +150,7 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
     auto it = assets.find(s.sky.atmosphere);
     if (it == assets.end()) throw runtimeError(fmt::format("the atmosphere asset {} has not been baked", s.sky.atmosphere));
     atmosphere_ = std::make_shared<const atmosphere::Tables>(gen::readAtmosphereTables(it->second));
+    if (s.exposure.mode == ExposureSettings::Mode::kAuto) meter_terrain_ = io::readHeightmap(fileOf(assets, s.terrain.heightmap, 0, "heightmap"));
     sky_assets.atmosphere = atmosphere_;
   }
   if (!s.sky.clouds.empty()) sky_assets.clouds = fileOf(assets, s.sky.clouds, 0, "clouds");
@@ -403,15 +443,25 @@ double Renderer::meteredEv100(double t) const {
       const double phi = glm::length(h) < 1e-9 || glm::length(sun_h) < 1e-9
                              ? 0.0
                              : std::acos(std::clamp(glm::dot(glm::normalize(h), glm::normalize(sun_h)), -1.0, 1.0));
-      // Below the horizon a scene with water sees the sea: the sky mirrored, times the water's
-      // Fresnel reflectance (Schlick, n = 1.33), which goes to 1 at grazing angles.
-      const bool sea = water && d.y < 0.0;
-      const glm::dvec3 seen = sea ? glm::dvec3(d.x, -d.y, d.z) : d;
-      const double fresnel = sea ? 0.02 + 0.98 * std::pow(1.0 - std::abs(d.y), 5.0) : 1.0;
-      const atmosphere::SkyLight l = view.light(seen.y, phi);
-      double y = atmosphere::kSolarIlluminance * atmosphere::luminance(l.radiance(p, glm::dot(seen, sun.direction)));
-      if (std::acos(std::clamp(seen.y, -1.0, 1.0)) < theta_h) y += night * atmosphere::luminance(l.transmittance);
-      y *= fresnel;
+      double y = 0.0;
+      if (const std::optional<glm::dvec3> n = terrainNormalAlong(meter_terrain_, pose.position, d)) {
+        // The land: a Lambertian surface of the materials' typical albedo under the sun through the
+        // air and the sky's irradiance (horizontal), without the haze between.
+        const double cos_sun = std::max(glm::dot(*n, sun.direction), 0.0);
+        const glm::dvec3 e = atmosphere::transmittanceToSun(p, atmosphere_->transmittance, r, sun.direction.y) * cos_sun +
+                             atmosphere::irradiance(p, atmosphere_->irradiance, r, sun.direction.y);
+        y = kMeterLandAlbedo / std::numbers::pi * atmosphere::kSolarIlluminance * atmosphere::luminance(e) + night * kMeterLandAlbedo;
+      } else {
+        // Below the horizon a scene with water sees the sea: the sky mirrored, times the water's
+        // Fresnel reflectance (Schlick, n = 1.33), which goes to 1 at grazing angles.
+        const bool sea = water && d.y < 0.0;
+        const glm::dvec3 seen = sea ? glm::dvec3(d.x, -d.y, d.z) : d;
+        const double fresnel = sea ? 0.02 + 0.98 * std::pow(1.0 - std::abs(d.y), 5.0) : 1.0;
+        const atmosphere::SkyLight l = view.light(seen.y, phi);
+        y = atmosphere::kSolarIlluminance * atmosphere::luminance(l.radiance(p, glm::dot(seen, sun.direction)));
+        if (std::acos(std::clamp(seen.y, -1.0, 1.0)) < theta_h) y += night * atmosphere::luminance(l.transmittance);
+        y *= fresnel;
+      }
       log_sum += std::log(std::max(y, 1e-12));
     }
   }

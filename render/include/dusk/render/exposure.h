@@ -11,10 +11,12 @@
 // times 1 / L_max. The EXR stays absolute; the frame's EV100 and scale are its attributes.
 //
 // auto meters each frame from the scene at its own time and at neighbouring times: at instant t,
-// the log-average luminance of the atmosphere model's view (the sky above the horizon and below it
-// the sea, the sky mirrored with water's Fresnel reflectance, in a scene with water, else the
-// model's sunlit Lambertian ground, through a coarse sky-view table) over a 16x9 grid of
-// the camera's field of view at t, without the sun's disc; EV100(t) = log2(L_avg x 100 / 12.5)
+// the log-average luminance of what the atmosphere model and the terrain show over a 16x9 grid of
+// the camera's view: the land where a ray meets the heightmap (Lambertian, albedo 0.15, under the
+// sun through the air and the sky's irradiance), below the horizon the sea in a scene with water
+// (the sky mirrored, with water's Fresnel reflectance) or else the model's sunlit ground, and the
+// sky above it (a coarse sky-view table),
+// without the sun's disc; EV100(t) = log2(L_avg x 100 / 12.5)
 // (the reflected-light meter's calibration K = 12.5, ISO 2720), less `compensation`, held at or
 // above `min_ev100` (the camera's longest exposure; default -8, about 25 s at f/1.8 and ISO 6400,
 // a night-sky exposure) by a soft floor, min + log2(1 + 2^(EV - min)), so that the exposure eases

@@ -18,6 +18,7 @@
 #include "dusk/atmosphere/tables.h"
 #include "dusk/gl/context.h"
 #include "dusk/image.h"
+#include "dusk/io/heightmap.h"
 #include "dusk/render/settings.h"
 #include "dusk/scene/pass.h"
 #include "dusk/sequence/samples.h"
@@ -85,6 +86,7 @@ class Renderer {
   void prepareAerialPerspective(const scene::PassView& view);
   double meteredEv100(double t) const;
   mutable std::map<double, double> meter_readings_;
+  io::Heightmap meter_terrain_;  // exposure: auto: the terrain the meter's rays meet
   gl::FrameTiming timing_;
 };
 
