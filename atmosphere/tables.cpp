@@ -80,6 +80,14 @@ glm::dvec3 around(const glm::dvec3& axis, double cos_theta, double phi) {
 glm::dvec3 uniformDirection(int i, int j, int side) {
   return around(glm::dvec3(0, 1, 0), 1.0 - 2.0 * (j + 0.5) / side, 2.0 * kPi * (i + 0.5) / side);
 }
+// Directions crowded toward the horizon, where the light scattered once changes fastest with the
+// elevation (long paths, the sunset's colours): mu = t |t| for t uniform in (-1, 1); `solid_angle`
+// is the direction's share of the sphere.
+glm::dvec3 horizonDirection(int i, int j, int side, double& solid_angle) {
+  const double t = 1.0 - 2.0 * (j + 0.5) / side;
+  solid_angle = 2.0 * kPi / side * (2.0 / side) * 2.0 * std::abs(t);
+  return around(glm::dvec3(0, 1, 0), t * std::abs(t), 2.0 * kPi * (i + 0.5) / side);
+}
 double henyeyGreenstein(double g, double nu) { return (1.0 - g * g) / (4.0 * kPi * std::pow(1.0 + g * g - 2.0 * g * nu, 1.5)); }
 double henyeyGreensteinCosine(double g, double xi) {
   if (std::abs(g) < 1e-6) return 1.0 - 2.0 * xi;
@@ -341,15 +349,16 @@ ScatteringTable computeMultipleScattering(const Parameters& p, const Table& tran
     LightAround out;
     for (int i = 0; i < side; ++i) {
       for (int j = 0; j < side; ++j) {
-        // Rayleigh's light and the ground's from uniform directions ...
-        const glm::dvec3 w = uniformDirection(i, j, side);
+        // Rayleigh's light and the ground's from directions crowded at the horizon ...
+        double solid_angle = 0.0;
+        const glm::dvec3 w = horizonDirection(i, j, side, solid_angle);
         glm::dvec3 rayleigh(0.0);
         const RayEnd end = march(p, r, w, sun, steps, [&](const Medium& m, const glm::dvec3& weight, const glm::dvec3&, double r_y, double mu_s_y) {
           rayleigh += weight * m.rayleigh * transmittanceToSun(p, transmittance, r_y, mu_s_y);
         });
         glm::dvec3 l = rayleigh * rayleighPhase(glm::dot(w, sun));
         if (end.ground) l += end.transmittance * sunlitGround(p, transmittance, end.mu_s_ground);
-        out.add(l * (4.0 * kPi / n), w);
+        out.add(l * solid_angle, w);
         // ... the aerosols' (a narrow forward lobe) from directions drawn about the sun.
         const double nu = henyeyGreensteinCosine(g, (j + 0.5) / side);
         const glm::dvec3 w_mie = around(sun, nu, 2.0 * kPi * (i + 0.5) / side);

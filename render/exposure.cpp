@@ -35,7 +35,7 @@ ExposureSettings readExposure(const ConfigMap& r) {
   if (!m.boolean("auto")) throw m.error("auto", "expected auto: true (or give ev100)");
   e.mode = ExposureSettings::Mode::kAuto;
   e.compensation = m.number("compensation", -10, 10, 1.0);
-  e.min_ev100 = m.number("min_ev100", -20, 30, -8.0);
+  e.min_ev100 = m.number("min_ev100", -20, 30, -10.0);
   e.smoothing = m.number("smoothing", 0, 8, 0.5);
   m.finish();
   return e;

@@ -404,13 +404,13 @@ struct Reference {
 // elevation. Single scattering must agree within 1% (the light-weighted error) at every elevation,
 // twilight included. The total: issue 13 asks for a 2% mean error; dusk's multiple scattering
 // (iterated orders with the light's angular moments, tables.h) meets it with the sun at 60, 30 and
-// 10 degrees (1.7, 1.6, 1.7%) and misses it at 2 and -2 degrees (2.3, 4.6%: dusk's orders >= 2 are
-// 9% low there; a 128x128 table halves the order-2 gap, so part is the table's resolution). In
-// the Earth's shadow (-6, -12 degrees) the reference itself is not converged: its order-2
-// quadrature about the view direction samples the thin sunlit layer poorly, and doubling its
-// directions or its points along the view moves its sky by 5-40% per view elevation, so -6 has a
-// loose bound and -12 is printed only. The bounds are today's errors with a margin, so that a
-// change that makes them worse fails.
+// 10 degrees (1.7, 1.6, 1.7%) and misses it at 2 and -2 degrees (2.3, 3.9%), where the light of
+// orders >= 2 summed over the 75 values agrees within 4% and the reference's own quadrature moves
+// by 2-5% when refined. In the Earth's shadow (-6, -12 degrees) the reference is not converged: its
+// order-2 quadrature about the view direction samples the thin sunlit layer poorly, and doubling
+// its directions or its points along the view moves its sky by 5-40% per view elevation; at -6
+// only the summed light of orders >= 2 is checked (within 15%), -12 is printed only. The bounds
+// are today's errors with a margin, so that a change that makes them worse fails.
 TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
@@ -455,9 +455,14 @@ TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
                 elevation, 100.0 * error / n, values.size(), 100.0 * second / n, 100.0 * later / n, 100.0 * single_error / single_sum,
                 ms_got / ms_want);
     EXPECT_LT(single_error / single_sum, 0.01) << "sun at " << elevation;
-    const std::map<double, double> bound{{60.0, 0.02}, {30.0, 0.02}, {10.0, 0.02}, {2.0, 0.028}, {-2.0, 0.055}, {-6.0, 0.2}};
+    const std::map<double, double> bound{{60.0, 0.02}, {30.0, 0.02}, {10.0, 0.02}, {2.0, 0.028}, {-2.0, 0.05}};
     if (bound.count(elevation)) {
       EXPECT_LT(error / n, bound.at(elevation)) << "sun at " << elevation;
+    }
+    // In the Earth's shadow, where the reference's directions are not converged, the light of
+    // orders >= 2 over all 75 values only.
+    if (elevation == -6.0) {
+      EXPECT_NEAR(ms_got / ms_want, 1.0, 0.15) << "sun at -6";
     }
   }
 }

@@ -131,7 +131,7 @@ TEST(RenderSettings, ExposureAndThePhysicalSky) {
   const RenderSettings a = read(physical + "  exposure: auto\n");
   EXPECT_EQ(a.exposure.mode, ExposureSettings::Mode::kAuto);
   EXPECT_EQ(a.exposure.compensation, 1.0);
-  EXPECT_EQ(a.exposure.min_ev100, -8.0);
+  EXPECT_EQ(a.exposure.min_ev100, -10.0);
   EXPECT_EQ(a.sky.atmosphere, "atmosphere");
   const RenderSettings b = read(physical + "  exposure: {auto: true, compensation: -0.5, min_ev100: -3}\n");
   EXPECT_EQ(b.exposure.compensation, -0.5);

@@ -18,7 +18,7 @@
 // sky above it (a coarse sky-view table),
 // without the sun's disc; EV100(t) = log2(L_avg x 100 / 12.5)
 // (the reflected-light meter's calibration K = 12.5, ISO 2720), less `compensation`, held at or
-// above `min_ev100` (the camera's longest exposure; default -8, about 25 s at f/1.8 and ISO 6400,
+// above `min_ev100` (the camera's longest exposure; default -10, about 30 s at f/1.4 and ISO 6400,
 // a night-sky exposure) by a soft floor, min + log2(1 + 2^(EV - min)), so that the exposure eases
 // onto its limit instead of stopping there from one frame to the next.
 // A frame's EV100 is those readings at its time and at +- 1..ceil(3 sigma) frames smoothed by a
@@ -46,7 +46,7 @@ struct ExposureSettings {
   double stops = 0.0;         // kStops
   double ev100 = 15.0;        // kEv100
   double compensation = 1.0;  // kAuto, stops (+ brighter)
-  double min_ev100 = -8.0;    // kAuto
+  double min_ev100 = -10.0;   // kAuto
   double smoothing = 0.5;     // kAuto: sigma, frames
 };
 

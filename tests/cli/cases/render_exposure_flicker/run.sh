@@ -3,12 +3,12 @@
 # The default island's 5:00-21:30 time-lapse, 100 frames (10 minutes apart), with exposure: auto.
 # The previews' brightness is the log-average luminance of each frame's EXR times its
 # dusk:exposure_scale (the preview before the view transform), in stops; a flicker is a jump in
-# it from one frame to the next. The bound, 1 stop, was measured on this sequence: dusk's largest
-# change is 0.76 stops (at sun -15 degrees, as the exposure reaches the camera's longest and the
-# night darkens the frames); a control exposed the way a camera's per-frame auto exposure does it
-# (each frame metered alone on its own image with an averaging meter, in the 1/3-stop steps of a
-# shutter) jumps by 1.39 stops at night, as the brightest stars move through the frame, and must
-# exceed it.
+# it from one frame to the next. The bound, 0.75 stops, was measured on this sequence: dusk's
+# largest change is 0.50 stops (at sun -16 degrees, as the exposure eases onto the camera's
+# longest and the night darkens the frames); a control exposed the way a camera's per-frame auto
+# exposure does it (each frame metered alone on its own image with an averaging meter, in the
+# 1/3-stop steps of a shutter) jumps by 1.04 stops there, as the twilight's glow leaves the frame
+# and the brightest stars rule its average, and must exceed it.
 [[ -x ${DUSK_TEST_REPROJECT:-} ]] || fail "DUSK_TEST_REPROJECT is not set to tests/tools' dusk_test_reproject"
 sed -e 's/  resolution: \[960, 540\].*/  resolution: [64, 36]/' -e 's/  frames: 48/  frames: 100/' -e 's#renders/island#renders/f#' \
     -e '/  preview: /d' "$SRC/configs/island.yaml" > flicker.yaml
@@ -19,7 +19,7 @@ python3 - <<'PY' || fail "the previews' brightness flickers (see above)"
 import math
 rows = [list(map(float, line.split())) for line in open("frames.txt")]
 assert len(rows) == 100, len(rows)
-bound = 1.0
+bound = 0.75
 dusk = [math.log2(la * scale) for la, mean, scale in rows]
 def camera(la, mean):
     # A camera's per-frame auto exposure: the frame's own average luminance, EV100 in 1/3 stops,

@@ -22,9 +22,9 @@ isle() { oiiotool "$1" --cut 20x6+70+52 --printstats | sed -n 's/.*Stats Avg: \(
 read -r r g b <<< "$(isle renders/p.0024.exr)"
 python3 -c "y = 0.2126*$r + 0.7152*$g + 0.0722*$b; assert 100 < y < 10000, y" || fail "noon island $r $g $b"
 # Auto exposure: a bright day's EV100 at noon (the sunny-16 rule's 15, give or take the sky in
-# the frame), lower at dusk, the camera's limit (-8) at night; the EXR keeps the absolute values.
+# the frame), lower at dusk, near the camera's limit (-10) at night; the EXR keeps the absolute values.
 ev() { "$DUSK" info "$1" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['parts'][0]['attributes']['dusk:ev100'])"; }
-python3 -c "n, d, t = $(ev renders/p.0024.exr), $(ev renders/p.0000.exr), $(ev renders/p.0042.exr); assert 13 < n < 17.5 and 0 < d < n - 6 and -8 <= t < d, (n, d, t)" \
+python3 -c "n, d, t = $(ev renders/p.0024.exr), $(ev renders/p.0000.exr), $(ev renders/p.0042.exr); assert 13 < n < 17.5 and 0 < d < n - 6 and -10 <= t < d, (n, d, t)" \
   || fail "EV100 noon/dawn/night: $(ev renders/p.0024.exr) $(ev renders/p.0000.exr) $(ev renders/p.0042.exr)"
 # A frame alone is the same bytes as in the range (the exposure meters neighbouring times itself).
 mkdir alone && cd alone
