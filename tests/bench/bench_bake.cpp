@@ -100,7 +100,7 @@ void BM_AtmosphereTables(benchmark::State& state) {
 BENCHMARK(BM_AtmosphereTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The physical sky's CPU work in each rendered frame, at the renderer's sizes (render/scene/sky.cpp,
-// render/renderer.cpp): the sky-view table (32x64 a half, 32 steps a ray) and the aerial
+// render/renderer.cpp): the sky-view table (32x48 a half, 20 steps a ray) and the aerial
 // perspective's froxels (32x18x32 to 60 km), on 2 threads, the sun at 20 degrees.
 void BM_FrameAtmosphere(benchmark::State& state) {
   atmosphere::Tables tables;
@@ -117,7 +117,7 @@ void BM_FrameAtmosphere(benchmark::State& state) {
   for (auto _ : state) {
     if (state.range(0) == 0) {
       benchmark::DoNotOptimize(atmosphere::computeSkyView(tables.parameters, tables.transmittance, tables.multiple_scattering, r, mu_s, 2,
-                                                          &tables.irradiance, 32, 64, 32));
+                                                          &tables.irradiance, 32, 48, 20));
     } else {
       benchmark::DoNotOptimize(atmosphere::computeAerialPerspective(tables, glm::dvec3(0.0, 150.0, 0.0), directions, 32, 18, sun, 32, 60000.0, 2));
     }
