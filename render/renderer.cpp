@@ -65,10 +65,10 @@ gl::Texture volumeTexture(const gl::GlApi& gl, const std::vector<glm::vec3>& tex
 // Auto exposure's meter: the land's albedo (about the terrain materials' grass and rock), and the
 // terrain a ray meets (its normal), marched in steps of two texels through the heightmap's box.
 constexpr double kMeterLandAlbedo = 0.15;
-std::optional<glm::dvec3> terrainNormalAlong(const io::Heightmap& h, const glm::dvec3& eye, const glm::dvec3& d) {
+// `lo`, `hi`: the heightmap's lowest and highest heights.
+std::optional<glm::dvec3> terrainNormalAlong(const io::Heightmap& h, double lo, double hi, const glm::dvec3& eye, const glm::dvec3& d) {
   if (h.z.empty()) return std::nullopt;
   const double ts = h.texel_size, cx = 0.5 * (h.width - 1), cz = 0.5 * (h.height - 1);
-  const auto [lo, hi] = std::minmax_element(h.z.begin(), h.z.end());
   auto height = [&](double x, double z, glm::dvec3* normal) -> std::optional<double> {
     const double tx = x / ts + cx, tz = z / ts + cz;
     if (tx < 1.0 || tz < 1.0 || tx > h.width - 2.0 || tz > h.height - 2.0) return std::nullopt;
@@ -81,7 +81,7 @@ std::optional<glm::dvec3> terrainNormalAlong(const io::Heightmap& h, const glm::
   // The stretch of the ray inside the heightmap's box.
   const double half_x = cx * ts, half_z = cz * ts;
   double t0 = 0.0, t1 = 1e7;
-  const double lo_c[3] = {-half_x, *lo, -half_z}, hi_c[3] = {half_x, *hi, half_z};
+  const double lo_c[3] = {-half_x, lo, -half_z}, hi_c[3] = {half_x, hi, half_z};
   for (int a = 0; a < 3; ++a) {
     if (std::abs(d[a]) < 1e-12) {
       if (eye[a] < lo_c[a] || eye[a] > hi_c[a]) return std::nullopt;
@@ -150,7 +150,11 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
     auto it = assets.find(s.sky.atmosphere);
     if (it == assets.end()) throw runtimeError(fmt::format("the atmosphere asset {} has not been baked", s.sky.atmosphere));
     atmosphere_ = std::make_shared<const atmosphere::Tables>(gen::readAtmosphereTables(it->second));
-    if (s.exposure.mode == ExposureSettings::Mode::kAuto) meter_terrain_ = io::readHeightmap(fileOf(assets, s.terrain.heightmap, 0, "heightmap"));
+    if (s.exposure.mode == ExposureSettings::Mode::kAuto) {
+      meter_terrain_ = io::readHeightmap(fileOf(assets, s.terrain.heightmap, 0, "heightmap"));
+      const auto [lo, hi] = std::minmax_element(meter_terrain_.z.begin(), meter_terrain_.z.end());
+      meter_terrain_range_ = {*lo, *hi};
+    }
     sky_assets.atmosphere = atmosphere_;
   }
   if (!s.sky.clouds.empty()) sky_assets.clouds = fileOf(assets, s.sky.clouds, 0, "clouds");
@@ -444,7 +448,7 @@ double Renderer::meteredEv100(double t) const {
                              ? 0.0
                              : std::acos(std::clamp(glm::dot(glm::normalize(h), glm::normalize(sun_h)), -1.0, 1.0));
       double y = 0.0;
-      if (const std::optional<glm::dvec3> n = terrainNormalAlong(meter_terrain_, pose.position, d)) {
+      if (const std::optional<glm::dvec3> n = terrainNormalAlong(meter_terrain_, meter_terrain_range_.x, meter_terrain_range_.y, pose.position, d)) {
         // The land: a Lambertian surface of the materials' typical albedo under the sun through the
         // air and the sky's irradiance (horizontal), without the haze between.
         const double cos_sun = std::max(glm::dot(*n, sun.direction), 0.0);

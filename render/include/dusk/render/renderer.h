@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <glm/vec2.hpp>
 #include <functional>
 #include <map>
 #include <utility>
@@ -86,7 +87,8 @@ class Renderer {
   void prepareAerialPerspective(const scene::PassView& view);
   double meteredEv100(double t) const;
   mutable std::map<double, double> meter_readings_;
-  io::Heightmap meter_terrain_;  // exposure: auto: the terrain the meter's rays meet
+  io::Heightmap meter_terrain_;  // exposure: auto: the terrain the meter's rays meet, and its lowest and highest
+  glm::dvec2 meter_terrain_range_{0.0};
   gl::FrameTiming timing_;
 };
 
