@@ -26,6 +26,11 @@ glm::dvec3 sampled(const Table& t, double u, double v) {
 
 double skyViewHorizon(const Parameters& p, double r) { return kPi - std::asin(std::clamp(p.bottom_radius / r, 0.0, 1.0)); }
 double skyViewRow(double theta, double theta_h) { return theta < theta_h ? aboveRow(theta, theta_h) : belowRow(theta, theta_h); }
+double viewSunCosine(double mu, double mu_s, double phi) {
+  const double sin_v = std::sqrt(std::max(0.0, 1.0 - mu * mu)), sin_s = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
+  return std::clamp(mu * mu_s + sin_v * sin_s * std::cos(phi), -1.0, 1.0);
+}
+
 double skyViewZenith(bool above, double x, double theta_h) {
   // The horizon rows look just past it, on their own side.
   return above ? std::min(aboveZenith(x, theta_h), theta_h - 1e-6) : std::max(belowZenith(x, theta_h), theta_h + 1e-6);
@@ -38,7 +43,6 @@ SkyView computeSkyView(const Parameters& p, const Table& transmittance, const Sc
   view.r = r;
   view.mu_s = mu_s;
   const double theta_h = skyViewHorizon(p, r);
-  const double sin_s = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
   for (SkyView::Half* half : {&view.above, &view.below}) {
     for (Table* t : {&half->rayleigh, &half->mie, &half->rest, &half->transmittance}) *t = Table{width, height, std::vector<glm::vec3>(static_cast<size_t>(width) * height), {}};
   }
@@ -48,10 +52,9 @@ SkyView computeSkyView(const Parameters& p, const Table& transmittance, const Sc
     SkyView::Half& half = above ? view.above : view.below;
     const double x = static_cast<double>(y) / (height - 1);
     const double theta = skyViewZenith(above, x, theta_h);
-    const double mu = std::cos(theta), sin_v = std::sin(theta);
+    const double mu = std::cos(theta);
     for (int i = 0; i < width; ++i) {
-      const double phi = kPi * i / (width - 1);
-      const double nu = std::clamp(mu * mu_s + sin_v * sin_s * std::cos(phi), -1.0, 1.0);
+      const double nu = viewSunCosine(mu, mu_s, kPi * i / (width - 1));
       const SkyLight l = skyLight(p, transmittance, ms, r, mu, mu_s, nu, steps, ground_irradiance);
       const size_t k = static_cast<size_t>(y) * width + i;
       half.rayleigh.texels[k] = glm::vec3(l.rayleigh);
@@ -80,10 +83,12 @@ SkyLight SkyView::light(double mu, double phi) const {
   return l;
 }
 
-glm::dvec3 SkyView::radiance(double mu, double phi) const {
-  const double sin_v = std::sqrt(std::max(0.0, 1.0 - mu * mu)), sin_s = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
-  const double nu = std::clamp(mu * mu_s + sin_v * sin_s * std::cos(phi), -1.0, 1.0);
-  return light(mu, phi).radiance(p, nu);
+glm::dvec3 SkyView::radiance(double mu, double phi) const { return light(mu, phi).radiance(p, viewSunCosine(mu, mu_s, phi)); }
+
+double SkyView::texelNu(bool is_above, int x, int y) const {
+  const Half& half = is_above ? above : below;
+  const double theta = skyViewZenith(is_above, static_cast<double>(y) / (half.rest.height - 1), skyViewHorizon(p, r));
+  return viewSunCosine(std::cos(theta), mu_s, kPi * x / (half.rest.width - 1));
 }
 
 }  // namespace dusk::atmosphere

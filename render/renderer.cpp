@@ -94,9 +94,12 @@ std::optional<glm::dvec3> terrainNormalAlong(const io::Heightmap& h, double lo, 
   }
   for (double t = t0; t <= t1; t += 2.0 * ts) {
     const glm::dvec3 x = eye + d * t;
-    glm::dvec3 n;
-    const std::optional<double> g = height(x.x, x.z, &n);
-    if (g && x.y <= *g) return n;
+    const std::optional<double> g = height(x.x, x.z, nullptr);
+    if (g && x.y <= *g) {
+      glm::dvec3 n;
+      height(x.x, x.z, &n);
+      return n;
+    }
   }
   return std::nullopt;
 }

@@ -470,7 +470,7 @@ RenderSettings readRenderSettings(const ConfigDocument& doc, const bake::BakeSce
   }
   if (!physical && s.sky.gradient.empty()) {
     s.sky.gradient = "sky";
-    ctx.asset(r.has("sky") ? r.map("sky") : r, r.has("sky") ? "model" : "sky", s.sky.gradient, {"sky_gradient"});
+    ctx.asset(r.map("sky"), "model", s.sky.gradient, {"sky_gradient"});
   }
   // The physical sky's frames are in cd/m2: a camera that is not told otherwise meters them.
   if (physical && !r.has("exposure")) s.exposure.mode = ExposureSettings::Mode::kAuto;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "dusk/atmosphere/sky_view.h"
@@ -36,7 +35,6 @@ struct SkyTextures {
 };
 SkyTextures skyTextures(const gl::GlApi& gl, const atmosphere::SkyView& view) {
   const int w = view.above.rest.width, h = view.above.rest.height;
-  const double theta_h = atmosphere::skyViewHorizon(view.p, view.r), sin_s = std::sqrt(std::max(0.0, 1.0 - view.mu_s * view.mu_s));
   Image light, mie;
   for (Image* img : {&light, &mie}) {
     img->width = w;
@@ -46,10 +44,8 @@ SkyTextures skyTextures(const gl::GlApi& gl, const atmosphere::SkyView& view) {
   }
   for (const atmosphere::SkyView::Half* half : {&view.above, &view.below}) {
     for (int y = 0; y < h; ++y) {
-      const double theta = atmosphere::skyViewZenith(half == &view.above, static_cast<double>(y) / (h - 1), theta_h);
       for (int x = 0; x < w; ++x) {
-        const double phi = std::numbers::pi * x / (w - 1);
-        const double nu = std::cos(theta) * view.mu_s + std::sin(theta) * sin_s * std::cos(phi);
+        const double nu = view.texelNu(half == &view.above, x, y);
         const glm::vec3 l = half->rest.at(x, y) + half->rayleigh.at(x, y) * static_cast<float>(atmosphere::rayleighPhase(nu));
         const float t = static_cast<float>(atmosphere::luminance(glm::dvec3(half->transmittance.at(x, y))));
         const glm::vec3 m = half->mie.at(x, y);

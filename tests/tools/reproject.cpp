@@ -86,15 +86,12 @@ int motionCheck(const Image& a, const Image& b) {
 // exp(mean(log(max(luminance, 1e-6)))) of R, G, B.
 int logAverage(const Image& a) {
   const size_t r = *a.channelIndex("R"), g = *a.channelIndex("G"), b = *a.channelIndex("B"), nc = a.channelCount();
-  double sum = 0;
+  double sum = 0, mean = 0;
   for (size_t p = 0; p < a.pixelCount(); ++p) {
     const float* px = &a.pixels[p * nc];
-    sum += std::log(std::max(0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b], 1e-6));
-  }
-  double mean = 0;
-  for (size_t p = 0; p < a.pixelCount(); ++p) {
-    const float* px = &a.pixels[p * nc];
-    mean += 0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b];
+    const double y = 0.2126 * px[r] + 0.7152 * px[g] + 0.0722 * px[b];
+    sum += std::log(std::max(y, 1e-6));
+    mean += y;
   }
   double scale = 1.0;
   for (const char* key : {"exposure_scale", "dusk:exposure_scale"}) {

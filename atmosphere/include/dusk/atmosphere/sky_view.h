@@ -29,6 +29,9 @@ struct SkyView {
   glm::dvec3 radiance(double mu, double phi) const;
   // The same as SkyLight's parts, for a caller that applies its own phase functions.
   SkyLight light(double mu, double phi) const;
+  // The cosine between the sun and the view direction of texel (x, y) of the half above (or below)
+  // the horizon.
+  double texelNu(bool above, int x, int y) const;
 };
 
 inline constexpr int kSkyViewWidth = 64, kSkyViewHeight = 64;  // each half
@@ -39,6 +42,9 @@ double skyViewHorizon(const Parameters& p, double r);
 double skyViewRow(double theta, double theta_h);
 // The inverse: the zenith angle of row coordinate x in the half above (or below) the horizon.
 double skyViewZenith(bool above, double x, double theta_h);
+// The cosine between the sun (zenith cosine mu_s) and a view of zenith cosine mu at azimuth phi
+// (radians) from the sun's.
+double viewSunCosine(double mu, double mu_s, double phi);
 
 // Over `jobs` threads; the result does not depend on `jobs`.
 // ground_irradiance: as skyLight's (the ground lit by the sky as well), or null.
