@@ -9,7 +9,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "dusk/atmosphere/aerial_perspective.h"
 #include "dusk/atmosphere/sky_view.h"
 #include "dusk/error.h"
 #include "dusk/gen/atmosphere.h"
@@ -51,16 +50,6 @@ std::array<float, 16> rowMajor(const glm::dmat4& m) {
 // far they reach (beyond the far plane: the sea runs to the horizon).
 constexpr int kAerialWidth = 32, kAerialHeight = 18, kAerialSlices = 32;
 constexpr double kAerialDistance = 60000.0;
-
-gl::Texture volumeTexture(const gl::GlApi& gl, const std::vector<glm::vec3>& texels, int w, int h, int d) {
-  gl::Texture t = gl::createTexture(gl, GL_TEXTURE_3D);
-  gl.TextureStorage3D(t.id(), 1, GL_RGBA32F, w, h, d);
-  gl.TextureSubImage3D(t.id(), 0, 0, 0, 0, w, h, d, GL_RGB, GL_FLOAT, texels.data());
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) gl.TextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
-  gl.TextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.TextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  return t;
-}
 
 // Auto exposure's meter: the land's albedo (about the terrain materials' grass and rock), and the
 // terrain a ray meets (its normal), marched in steps of two texels through the heightmap's box.
@@ -118,6 +107,7 @@ struct Renderer::Gpu {
   sequence::CameraPath camera;
   std::unique_ptr<gl::Framebuffer> fb, accumulation, display_fb;
   std::unique_ptr<gl::Program> accumulate, display;
+  std::unique_ptr<scene::AtmosphereGpu> atmosphere;  // the physical sky's tables on the GPU (before the passes that use it)
   std::vector<std::unique_ptr<scene::Pass>> passes;  // a sample's, in order
   scene::TerrainPass* terrain = nullptr;             // in passes
   scene::MotionPass* motion = nullptr;               // in passes, with motion vectors
@@ -158,7 +148,8 @@ Renderer::Renderer(gl::GlContext& context, const RenderSettings& s, const AssetF
       const auto [lo, hi] = std::minmax_element(meter_terrain_.z.begin(), meter_terrain_.z.end());
       meter_terrain_range_ = {*lo, *hi};
     }
-    sky_assets.atmosphere = atmosphere_;
+    g.atmosphere = std::make_unique<scene::AtmosphereGpu>(context, atmosphere_, shader_dir);
+    sky_assets.atmosphere = g.atmosphere.get();
   }
   if (!s.sky.clouds.empty()) sky_assets.clouds = fileOf(assets, s.sky.clouds, 0, "clouds");
   auto sky = std::make_unique<scene::SkyPass>(context, s.sky, sky_assets, shader_dir);
@@ -406,11 +397,8 @@ void Renderer::prepareAerialPerspective(const scene::PassView& view) {
       directions.push_back(glm::normalize(glm::dvec3(far) / far.w - glm::dvec3(near) / near.w));
     }
   }
-  atmosphere::AerialVolume v = atmosphere::computeAerialPerspective(*atmosphere_, view.eye, directions, kAerialWidth, kAerialHeight,
-                                                                   view.sun.direction, kAerialSlices, kAerialDistance, 2);
-  for (glm::vec3& l : v.inscatter) l *= static_cast<float>(atmosphere::kSolarIlluminance);
-  g.aerial_inscatter = volumeTexture(gl, v.inscatter, kAerialWidth, kAerialHeight, kAerialSlices);
-  g.aerial_transmittance = volumeTexture(gl, v.transmittance, kAerialWidth, kAerialHeight, kAerialSlices);
+  g.atmosphere->aerialPerspective(view.eye, directions, kAerialWidth, kAerialHeight, view.sun.direction, kAerialSlices, kAerialDistance,
+                                  g.aerial_inscatter, g.aerial_transmittance);
   gl.BindTextureUnit(scene::unit::kAerialInscatter, g.aerial_inscatter.id());
   gl.BindTextureUnit(scene::unit::kAerialTransmittance, g.aerial_transmittance.id());
 }

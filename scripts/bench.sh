@@ -77,27 +77,35 @@ print(f"  per frame: {passes}; read-back {t['readback']:.1f} ms; "
       f"CPU-side work {t['cpu']:.1f} ms = {100 * t['cpu'] / t['total']:.1f}% of {t['total']:.1f} ms (target < 10%)")
 PY
   # The physical sky (the default) against the report's gradient sky at 1280x720: the sky pass, the
-  # reflection (which draws the sky first and computes the frame's sky-view table), the CPU side
-  # (aerial perspective, the exposure meter) and the whole frame. Target: the sky plus aerial
-  # perspective at most 1.5x the gradient sky pass.
+  # reflection (which draws the sky first and makes the frame's sky-view table on the GPU), the CPU
+  # side (the aerial perspective's compute dispatch, the exposure meter) and the whole frame, each
+  # the median of three runs (llvmpipe's timings move by 10% from run to run). Target: the sky plus
+  # aerial perspective at most 1.5x the gradient sky pass, measured with a fixed exposure; auto
+  # exposure's meter is reported on its own.
   printf 'bake:\n  sky: {generator: sky_gradient}\n' > "$tmp/gradient.yaml"
   sed -n '/^bake:/,$p' configs/island.yaml | sed 1d | sed -e 's/  sky: {dome: sky_dome,/  sky: {model: gradient, dome: sky_dome,/' -e 's/  exposure: auto.*/  exposure: 0.0/' >> "$tmp/gradient.yaml"
-  grep -q "model: gradient" "$tmp/gradient.yaml"
+  sed -e 's/  exposure: auto.*/  exposure: {ev100: 12}/' configs/island.yaml > "$tmp/fixed.yaml"
+  grep -q "model: gradient" "$tmp/gradient.yaml" && grep -q "ev100: 12" "$tmp/fixed.yaml"
   "$dusk" --cache "$tmp/cache" bake "$tmp/gradient.yaml" -q
-  for scene in configs/island.yaml "$tmp/gradient.yaml"; do
-    (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$(realpath "$OLDPWD/$scene" 2>/dev/null || echo "$scene")" --frames 0-47x2 \
-      --resolution 1280x720 --json --progress never) > "$tmp/sky_$(basename "$scene" .yaml).json"
+  for run in 1 2 3; do
+    for scene in "$(realpath configs/island.yaml)" "$tmp/fixed.yaml" "$tmp/gradient.yaml"; do
+      (cd "$tmp" && "$OLDPWD/$dusk" --cache "$tmp/cache" render "$scene" --frames 0-47x2 --resolution 1280x720 --json --progress never) \
+        > "$tmp/sky_$(basename "$scene" .yaml)_$run.json"
+    done
   done
-  python3 - "$tmp/sky_island.json" "$tmp/sky_gradient.json" <<'PY'
-import json, sys
-phys, grad = (json.load(open(p))["per_frame_ms"] for p in sys.argv[1:3])
-def part(t, k): return t["passes"][k]["wall"]
-extra = phys["total"] - grad["total"]
-print(f"  physical sky: sky pass {part(phys, 'sky'):.1f} ms, reflection {part(phys, 'reflection'):.1f} ms, CPU side {phys['cpu']:.1f} ms, "
-      f"frame {phys['total']:.0f} ms; gradient sky: sky pass {part(grad, 'sky'):.1f} ms, reflection {part(grad, 'reflection'):.1f} ms, "
-      f"frame {grad['total']:.0f} ms")
-print(f"  the physical sky and aerial perspective cost {part(grad, 'sky') + extra:.1f} ms a frame = "
-      f"{(part(grad, 'sky') + extra) / part(grad, 'sky'):.2f}x the gradient sky pass (target <= 1.5x)")
+  python3 - "$tmp" <<'PY'
+import json, statistics, sys
+def load(name):
+    runs = [json.load(open(f"{sys.argv[1]}/sky_{name}_{k}.json"))["per_frame_ms"] for k in (1, 2, 3)]
+    med = lambda f: statistics.median(f(t) for t in runs)
+    return {"sky": med(lambda t: t["passes"]["sky"]["wall"]), "reflection": med(lambda t: t["passes"]["reflection"]["wall"]),
+            "cpu": med(lambda t: t["cpu"]), "total": med(lambda t: t["total"])}
+auto, fixed, grad = load("island"), load("fixed"), load("gradient")
+for name, t in (("physical sky, auto exposure", auto), ("physical sky, fixed exposure", fixed), ("gradient sky", grad)):
+    print(f"  {name}: sky pass {t['sky']:.1f} ms, reflection {t['reflection']:.1f} ms, CPU side {t['cpu']:.1f} ms, frame {t['total']:.0f} ms")
+cost = grad["sky"] + fixed["total"] - grad["total"]
+print(f"  the physical sky and aerial perspective cost {cost:.1f} ms a frame = {cost / grad['sky']:.2f}x the gradient sky pass (target <= 1.5x); "
+      f"auto exposure's meter adds {auto['total'] - fixed['total']:.1f} ms a frame at every second frame ({(grad['sky'] + auto['total'] - grad['total']) / grad['sky']:.2f}x with it)")
 PY
   # Peak memory of a 1920x1080 frame; terrain from a 4096² heightmap (0.5 m texels) against the
   # default 1024² (2 m texels): the same island with 16x the samples, drawn at the same world

@@ -7,9 +7,12 @@
 // (common/clouds.glsl, lit by the physical sun and sky). Radiance in cd/m2.
 #include "common/sky.glsl"
 #include "common/clouds.glsl"
+// kStars: false with the sun above the horizon, where the stars add under 0.1% to any pixel (two
+// programs: llvmpipe shades both sides of a branch).
+#include "generated/sky_stars.glsl"
 in vec3 direction;
-uniform sampler2D sky_light;          // per unit solar irradiance: Rayleigh (phase applied), multiple scattering, the ground; a: transmittance
-uniform sampler2D sky_mie;            // Mie single scattering without its phase
+uniform sampler2D sky_light;          // cd/m2: Rayleigh (phase applied), multiple scattering, the ground; a: transmittance
+uniform sampler2D sky_mie;            // cd/m2: Mie single scattering without its phase
 uniform vec3 sun_transmittance;       // toward the sun, from the camera
 uniform sampler2D stars;              // cd/m2
 uniform vec3 sun_direction;
@@ -22,9 +25,9 @@ uniform float horizon_zenith;         // radians
 uniform float mie_g;
 uniform float solar_illuminance;      // lx
 uniform float sun_angular_radius;     // radians
+uniform float sun_disc_cosine;        // its cosine
 uniform float limb_darkening;         // linear law coefficient u
 uniform float night_luminance;        // cd/m2
-uniform bool stars_visible;           // false with the sun above the horizon, where the stars add under 0.1% to any pixel
 out vec4 fragment;
 
 float miePhase(float g, float nu) {
@@ -44,11 +47,13 @@ void main() {
                  ((above ? 0.0 : view_size.y) + 0.5 + x * (view_size.y - 1.0)) / (2.0 * view_size.y));
   float nu = dot(d, sun_direction);
   vec4 light = texture(sky_light, uv);
-  vec3 color = solar_illuminance * (light.rgb + texture(sky_mie, uv).rgb * miePhase(mie_g, nu));
+  vec3 color = light.rgb + texture(sky_mie, uv).rgb * miePhase(mie_g, nu);
   if (above) {
-    color += light.a * ((stars_visible ? texture(stars, equirect(d)).rgb : vec3(0.0)) + night_luminance);
-    float rho = nu > cos(sun_angular_radius) ? acos(min(nu, 1.0)) / sun_angular_radius : 1.0;  // 0 at the disc's centre, 1 at its limb
-    if (rho < 1.0) {
+    vec3 night = vec3(night_luminance);
+    if (kStars) night += texture(stars, equirect(d)).rgb;
+    color += light.a * night;
+    if (nu > sun_disc_cosine) {  // the disc
+      float rho = min(acos(min(nu, 1.0)) / sun_angular_radius, 1.0);  // 0 at the disc's centre, 1 at its limb
       float center = solar_illuminance / (PI * sun_angular_radius * sun_angular_radius * (1.0 - limb_darkening / 3.0));
       color += sun_transmittance * center * (1.0 - limb_darkening * (1.0 - sqrt(1.0 - rho * rho)));
     }

@@ -7,7 +7,7 @@ dusk_module(gl
   PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(dusk_gl PRIVATE ${osmesa_INCLUDE_DIRS} ${egl_INCLUDE_DIRS})
 file(GLOB_RECURSE dusk_shaders CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/*.glsl
-     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 set(dusk_shader_pairs)
 foreach(s IN LISTS dusk_shaders)
   list(APPEND dusk_shader_pairs "${s}=${PROJECT_SOURCE_DIR}/shaders/${s}")

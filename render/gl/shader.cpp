@@ -120,16 +120,26 @@ Program::Program(const GlContext& context, const std::string& vertex, const std:
     : gl_(context.gl()) {
   const ShaderObject vs = compile(gl_, GL_VERTEX_SHADER, vertex, dir, generated);
   const ShaderObject fs = compile(gl_, GL_FRAGMENT_SHADER, fragment, dir, generated);
+  link({vs.id(), fs.id()}, vertex + " + " + fragment);
+}
+
+Program Program::compute(const GlContext& context, const std::string& name, const std::optional<std::filesystem::path>& dir) {
+  Program program(context.gl());
+  const ShaderObject cs = compile(program.gl_, GL_COMPUTE_SHADER, name, dir, {});
+  program.link({cs.id()}, name);
+  return program;
+}
+
+void Program::link(const std::vector<GLuint>& shaders, const std::string& names) {
   program_ = ProgramObject(gl_, gl_.CreateProgram());
   const GLuint id = program_.id();
-  gl_.AttachShader(id, vs.id());
-  gl_.AttachShader(id, fs.id());
+  for (GLuint s : shaders) gl_.AttachShader(id, s);
   gl_.LinkProgram(id);
   GLint ok = 0;
   gl_.GetProgramiv(id, GL_LINK_STATUS, &ok);
   if (!ok) {
     std::string log = infoLog(id, gl_.GetProgramiv, gl_.GetProgramInfoLog);
-    throw runtimeError(fmt::format("cannot link shaders {} + {}:\n{}", vertex, fragment, log));
+    throw runtimeError(fmt::format("cannot link shaders {}:\n{}", names, log));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -22,47 +23,27 @@ namespace {
 constexpr double kLimbDarkening = 0.6;  // the sun's linear limb darkening (as sky_environment's)
 // The frame's sky-view table: 32 azimuths (5.6 degrees apart: the Mie phase, applied per pixel,
 // carries the sharp part) by 48 rows a half (crowded at the horizon), 20 steps a ray (under 0.5% from
-// the brute-force single scattering, test_atmosphere.cpp); about 10 ms of CPU a frame.
+// the brute-force single scattering, test_atmosphere.cpp); made on the GPU (about 1 ms on llvmpipe).
 constexpr int kViewWidth = 32, kViewHeight = 48, kViewSteps = 20;
 
-// The sky-view table as the shader reads it, the half above the horizon in rows 0..h-1 of each of
-// two RGBA textures: `light` holds the multiple scattering and the ground with the Rayleigh single
-// scattering, its phase applied per texel (smooth, unlike Mie's), and the luminance of the
-// transmittance along the view (for the stars and the airglow); `mie` the Mie single scattering
-// without its phase, applied per pixel for a sharp aureole. Two texture reads a pixel instead of four.
+// The sky-view table as the shader reads it (AtmosphereGpu::skyView): two RGBA textures, the half
+// above the horizon in rows 0..h-1 of each; `light` holds the multiple scattering and the ground
+// with the Rayleigh single scattering, its phase applied per texel (smooth, unlike Mie's), and the
+// luminance of the transmittance along the view (for the stars and the airglow); `mie` the Mie
+// single scattering without its phase, applied per pixel for a sharp aureole. Two texture reads a
+// pixel instead of four.
 struct SkyTextures {
   gl::Texture light, mie;
 };
-SkyTextures skyTextures(const gl::GlApi& gl, const atmosphere::SkyView& view) {
-  const int w = view.above.rest.width, h = view.above.rest.height;
-  Image light, mie;
-  for (Image* img : {&light, &mie}) {
-    img->width = w;
-    img->height = 2 * h;
-    img->channels = {"R", "G", "B", "A"};
-    img->pixels.reserve(static_cast<size_t>(w) * 2 * h * 4);
-  }
-  for (const atmosphere::SkyView::Half* half : {&view.above, &view.below}) {
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const double nu = view.texelNu(half == &view.above, x, y);
-        const glm::vec3 l = half->rest.at(x, y) + half->rayleigh.at(x, y) * static_cast<float>(atmosphere::rayleighPhase(nu));
-        const float t = static_cast<float>(atmosphere::luminance(glm::dvec3(half->transmittance.at(x, y))));
-        const glm::vec3 m = half->mie.at(x, y);
-        light.pixels.insert(light.pixels.end(), {l.x, l.y, l.z, t});
-        mie.pixels.insert(mie.pixels.end(), {m.x, m.y, m.z, 1.0f});
-      }
-    }
-  }
-  return {gl::texture2D(gl, light, {"R", "G", "B", "A"}, GL_RGBA32F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE),
-          gl::texture2D(gl, mie, {"R", "G", "B", "A"}, GL_RGBA32F, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE)};
-}
 
 }  // namespace
 
 struct SkyPass::Physical {
-  std::shared_ptr<const atmosphere::Tables> tables;
-  gl::Program program;
+  const AtmosphereGpu* atmosphere;
+  // By day and at night (with the stars): two programs, since llvmpipe shades both sides of a
+  // branch, and the star map's lookup is a sixth of the pass.
+  std::array<gl::Program, 2> programs;
+  const gl::Program& program(const PassView& sample) const { return programs[sample.sun.direction.y <= 0.0 ? 1 : 0]; }
   // The sky-view table of the frame drawn last, and what it was computed for.
   mutable SkyTextures view;
   mutable double frame = -1.0, radius = 0.0;
@@ -112,42 +93,48 @@ SkyPass::SkyPass(const gl::GlContext& context, const SkySettings& s, const SkyAs
   setCloudSettings(program_);
   if (s.model == SkySettings::Model::kPhysical) {
     DUSK_CHECK(assets.atmosphere != nullptr, "the physical sky needs the atmosphere's tables");
-    physical_ = std::make_unique<Physical>(Physical{assets.atmosphere, gl::Program(context, "sky.vert", "sky_physical.frag", shader_dir), {}});
-    const atmosphere::Parameters& p = assets.atmosphere->parameters;
-    physical_->program.set("sky_light", unit::kSkyLight)
-        .set("sky_mie", unit::kSkyMie)
-        .set("stars", unit::kStars)
-        .set("view_size", glm::vec2(static_cast<float>(kViewWidth), static_cast<float>(kViewHeight)))
-        .set("mie_g", static_cast<float>(p.mie_g))
-        .set("solar_illuminance", static_cast<float>(atmosphere::kSolarIlluminance))
-        .set("sun_angular_radius", static_cast<float>(p.sun_angular_radius))
-        .set("limb_darkening", static_cast<float>(kLimbDarkening))
-        .set("night_luminance", static_cast<float>(light::luminanceOfMagnitude(s.airglow)));
-    setCloudSettings(physical_->program);
+    auto variant = [&](bool stars) {
+      return gl::Program(context, "sky.vert", "sky_physical.frag", shader_dir,
+                         gl::GeneratedSources{{"generated/sky_stars.glsl", fmt::format("const bool kStars = {};\n", stars)}});
+    };
+    physical_ = std::make_unique<Physical>(Physical{assets.atmosphere, {variant(false), variant(true)}, {}});
+    const atmosphere::Parameters& p = assets.atmosphere->tables().parameters;
+    for (const gl::Program& program : physical_->programs) {
+      program.set("sky_light", unit::kSkyLight)
+          .set("sky_mie", unit::kSkyMie)
+          .set("stars", unit::kStars)
+          .set("view_size", glm::vec2(static_cast<float>(kViewWidth), static_cast<float>(kViewHeight)))
+          .set("mie_g", static_cast<float>(p.mie_g))
+          .set("solar_illuminance", static_cast<float>(atmosphere::kSolarIlluminance))
+          .set("sun_angular_radius", static_cast<float>(p.sun_angular_radius))
+          .set("sun_disc_cosine", static_cast<float>(std::cos(p.sun_angular_radius)))
+          .set("limb_darkening", static_cast<float>(kLimbDarkening))
+          .set("night_luminance", static_cast<float>(light::luminanceOfMagnitude(s.airglow)));
+      setCloudSettings(program);
+    }
   }
   context.check("sky set-up");
 }
 
 void SkyPass::drawPhysical(const PassView& sample) const {
   Physical& ph = *physical_;
-  const atmosphere::Parameters& p = ph.tables->parameters;
+  const atmosphere::Tables& tables = ph.atmosphere->tables();
+  const atmosphere::Parameters& p = tables.parameters;
   // The camera's altitude over the ground (the planet's surface at the sea level, y = 0).
   const double r = p.bottom_radius + std::clamp(sample.placement_eye.y, 1.0, p.top_radius - p.bottom_radius - 1.0);
   if (ph.frame != sample.frame || ph.radius != r) {
-    const atmosphere::SkyView view = atmosphere::computeSkyView(p, ph.tables->transmittance, ph.tables->multiple_scattering, r,
-                                                                sample.sun.direction.y, 2, &ph.tables->irradiance, kViewWidth, kViewHeight, kViewSteps);
-    ph.view = skyTextures(gl_, view);
-    ph.sun_transmittance = atmosphere::transmittanceToSun(p, ph.tables->transmittance, r, sample.sun.direction.y);
+    ph.atmosphere->skyView(r, sample.sun.direction.y, kViewWidth, kViewHeight, kViewSteps, true, ph.view.light, ph.view.mie);
+    ph.sun_transmittance = atmosphere::transmittanceToSun(p, tables.transmittance, r, sample.sun.direction.y);
     ph.frame = sample.frame;
     ph.radius = r;
     ph.sun = sample.sun.direction;
   }
-  gl_.UseProgram(ph.program.id());
-  ph.program.set("sun_direction", glm::vec3(sample.sun.direction))
+  const gl::Program& program = ph.program(sample);
+  gl_.UseProgram(program.id());
+  program.set("sun_direction", glm::vec3(sample.sun.direction))
       .set("sun_reference", glm::vec3(ph.sun))
       .set("horizon_zenith", static_cast<float>(atmosphere::skyViewHorizon(p, r)))
-      .set("sun_transmittance", glm::vec3(ph.sun_transmittance))
-      .set("stars_visible", sample.sun.direction.y <= 0.0);
+      .set("sun_transmittance", glm::vec3(ph.sun_transmittance));
   gl_.BindTextureUnit(unit::kSkyLight, ph.view.light.id());
   gl_.BindTextureUnit(unit::kSkyMie, ph.view.mie.id());
   gl_.BindTextureUnit(unit::kStars, stars_.id());
@@ -164,7 +151,7 @@ void SkyPass::drawWith(const glm::dmat4& v, const glm::dmat4& p, const PassView&
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Disable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);
-  const gl::Program& program = physical_ ? physical_->program : program_;
+  const gl::Program& program = physical_ ? physical_->program(sample) : program_;
   if (physical_) {
     drawPhysical(sample);
   } else {

@@ -99,9 +99,10 @@ void BM_AtmosphereTables(benchmark::State& state) {
 }
 BENCHMARK(BM_AtmosphereTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The physical sky's CPU work in each rendered frame, at the renderer's sizes (render/scene/sky.cpp,
-// render/renderer.cpp): the sky-view table (32x48 a half, 20 steps a ray) and the aerial
-// perspective's froxels (32x18x32 to 60 km), on 2 threads, the sun at 20 degrees.
+// The CPU's sky-view table and aerial perspective at the renderer's sizes (32x48 a half, 20 steps a
+// ray; 32x18x32 froxels to 60 km), on 2 threads, the sun at 20 degrees: the reference that the
+// renderer's GPU tables are held to (scene/atmosphere_gpu.h; their cost is in the render bench's
+// pass times).
 void BM_FrameAtmosphere(benchmark::State& state) {
   atmosphere::Tables tables;
   tables.transmittance = atmosphere::computeTransmittance(tables.parameters, 2);

@@ -51,6 +51,9 @@ namespace dusk::gl {
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                                \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                                      \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                                \
+  X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                                                      \
+  X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)                                                    \
+  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                                          \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                                            \
   X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                                              \
   X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                          \
@@ -79,6 +82,7 @@ namespace dusk::gl {
   X(PFNGLPROGRAMUNIFORM1IPROC, ProgramUniform1i)                                                    \
   X(PFNGLPROGRAMUNIFORM1FPROC, ProgramUniform1f)                                                    \
   X(PFNGLPROGRAMUNIFORM2FPROC, ProgramUniform2f)                                                    \
+  X(PFNGLPROGRAMUNIFORM2IPROC, ProgramUniform2i)                                                    \
   X(PFNGLPROGRAMUNIFORM3FPROC, ProgramUniform3f)                                                    \
   X(PFNGLPROGRAMUNIFORMMATRIX4FVPROC, ProgramUniformMatrix4fv)
 

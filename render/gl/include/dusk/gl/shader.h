@@ -40,6 +40,8 @@ class Program {
   // Compiles and links a vertex and a fragment shader (names under shaders/).
   Program(const GlContext& context, const std::string& vertex, const std::string& fragment,
           const std::optional<std::filesystem::path>& shader_dir = {}, const GeneratedSources& generated = {});
+  // Compiles and links a compute shader.
+  static Program compute(const GlContext& context, const std::string& name, const std::optional<std::filesystem::path>& shader_dir = {});
   Program(Program&&) noexcept = default;
   GLuint id() const { return program_.id(); }
   GLint uniform(const char* name) const;
@@ -54,6 +56,8 @@ class Program {
   const Program& set(const char* name, const glm::mat4& value) const;
 
  private:
+  explicit Program(const GlApi& gl) : gl_(gl) {}
+  void link(const std::vector<GLuint>& shaders, const std::string& names);
   const GlApi& gl_;
   ProgramObject program_;
 };

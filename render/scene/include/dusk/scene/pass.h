@@ -37,6 +37,10 @@ inline constexpr int kSkyLight = 10;  // the physical sky's sky-view table: the 
 inline constexpr int kSkyMie = 11;    // and Mie's without (render/scene/sky.cpp)
 inline constexpr int kAerialInscatter = 14;      // the frame's aerial perspective (common/aerial.glsl)
 inline constexpr int kAerialTransmittance = 15;
+inline constexpr int kAtmosphereTransmittance = 12;  // the baked tables, read by the compute programs
+inline constexpr int kAtmosphereScattering = 13;     // that make the frame's (scene/atmosphere_gpu.h)
+inline constexpr int kAtmosphereIrradiance = 16;
+inline constexpr int kAtmosphereDirections = 17;
 }  // namespace unit
 
 // What a pass draws for one sample of a frame.

@@ -6,7 +6,7 @@
 // plane, without depth.
 //
 // With sky.model: physical the dome shows the atmosphere instead (shaders/sky_physical.frag): the
-// sky-view table (dusk/atmosphere/sky_view.h) computed on the CPU once per frame, for the frame's
+// sky-view table (dusk/atmosphere/sky_view.h) made on the GPU once per frame (atmosphere_gpu.h), for the frame's
 // first sample's sun at the camera's altitude, then per pixel the phase functions, the sun's disc
 // and the stars and airglow through the air; the planar clouds over it, lit by the physical sun and sky.
 // The report: Hoedt and Christoffersen, "Rendering natural looking outdoor environments", Aarhus University, 2010.
@@ -24,6 +24,7 @@
 #include "dusk/gl/mesh.h"
 #include "dusk/gl/object.h"
 #include "dusk/gl/shader.h"
+#include "dusk/scene/atmosphere_gpu.h"
 #include "dusk/scene/pass.h"
 #include "dusk/sequence/animation.h"
 
@@ -47,7 +48,7 @@ struct SkySettings {
 struct SkyAssets {
   std::filesystem::path dome, gradient, stars;
   std::optional<std::filesystem::path> clouds;
-  std::shared_ptr<const atmosphere::Tables> atmosphere;  // the physical model's
+  const AtmosphereGpu* atmosphere = nullptr;  // the physical model's (outlives the pass)
 };
 
 // The gradient's u for a sun elevation, piecewise linear: 0 at 30° and above, 0.3 (the end of
