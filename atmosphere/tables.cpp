@@ -32,8 +32,8 @@ double smoothstep(double a, double b, double x) {
 }
 
 glm::dvec3 sampleSunAltitude(const Parameters& p, const Table& table, double r, double mu_s) {
-  const double v = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
-  const double u = std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0);
+  const double v = altitudeCoordinate(p, r);
+  const double u = sunCoordinate(mu_s);
   return table.sampleLog({textureCoordFromUnitRange(u, table.width), textureCoordFromUnitRange(v, table.height)});
 }
 
@@ -121,7 +121,7 @@ struct LightAround {
 };
 
 // Cells of a table over (mu_s, altitude) of width x height (multiple scattering, irradiance): u =
-// mu_s * 0.5 + 0.5, v = altitude / atmosphere height, texel centres; f(r, mu_s) per cell, rows over
+// sunCoordinate(mu_s), v = altitudeCoordinate(r), texel centres; f(r, mu_s) per cell, rows over
 // `jobs` threads, row 0 at the ground.
 template <typename F>
 auto sunAltitudeCells(const Parameters& p, int width, int height, int jobs, F f) {
@@ -129,9 +129,9 @@ auto sunAltitudeCells(const Parameters& p, int width, int height, int jobs, F f)
   parallelFor(static_cast<size_t>(height), jobs, [&](size_t row) {
     const int y = static_cast<int>(row);
     const double v = unitRangeFromTextureCoord((y + 0.5) / height, height);
-    const double r = p.bottom_radius + kGroundOffset + v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
+    const double r = p.bottom_radius + kGroundOffset + v * v * (p.top_radius - p.bottom_radius - 2.0 * kGroundOffset);
     for (int x = 0; x < width; ++x) {
-      const double mu_s = std::clamp(unitRangeFromTextureCoord((x + 0.5) / width, width) * 2.0 - 1.0, -1.0, 1.0);
+      const double mu_s = std::clamp(unitRangeFromTextureCoord((x + 0.5) / width, width) * 2.0 - 1.0, -1.0, 1.0);  // sunCoordinate's inverse
       out[static_cast<size_t>(y) * width + x] = f(r, mu_s);
     }
   });
@@ -178,6 +178,12 @@ glm::dvec3 Table::sampleLog(glm::dvec2 uv) const {
 void Table::cacheLogs() {
   log_texels.resize(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) log_texels[i] = glm::log(glm::max(glm::dvec3(texels[i]), glm::dvec3(kTinyLight)));
+}
+
+double sunCoordinate(double mu_s) { return std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0); }
+
+double altitudeCoordinate(const Parameters& p, double r) {
+  return std::sqrt(std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0));
 }
 
 double textureCoordFromUnitRange(double x, int n) { return 0.5 / n + x * (1.0 - 1.0 / n); }
@@ -312,10 +318,10 @@ glm::dvec3 ScatteringTable::inscattered(const Parameters& p, const glm::dvec3& y
   toward_sun = horizontal > 1e-9 ? toward_sun / horizontal : glm::normalize(glm::cross(up, std::abs(up.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 0, 1)));
   const double v_up = glm::dot(view, up), v_sun = glm::dot(view, toward_sun);
   const double v_across = std::max(0.0, 1.0 - v_up * v_up - v_sun * v_sun);
-  const double vr = std::clamp((r - p.bottom_radius) / (p.top_radius - p.bottom_radius), 0.0, 1.0);
+  const double vr = altitudeCoordinate(p, r);
   // One bilinear footprint for the six planes: the fluence in the logarithm, the shape linearly.
   const int w = fluence.width, h = fluence.height;
-  const double x = std::clamp(std::clamp(mu_s * 0.5 + 0.5, 0.0, 1.0) * (w - 1), 0.0, w - 1.0);
+  const double x = std::clamp(sunCoordinate(mu_s) * (w - 1), 0.0, w - 1.0);
   const double yy = std::clamp(vr * (h - 1), 0.0, h - 1.0);
   const int x0 = std::min(static_cast<int>(x), w - 2), y0 = std::min(static_cast<int>(yy), h - 2);
   const double fx = x - x0, fy = yy - y0;
@@ -366,7 +372,7 @@ ScatteringTable computeMultipleScattering(const Parameters& p, const Table& tran
         march(p, r, w_mie, sun, steps, [&](const Medium& m, const glm::dvec3& weight, const glm::dvec3&, double r_y, double mu_s_y) {
           mie += weight * m.mie * transmittanceToSun(p, transmittance, r_y, mu_s_y);
         });
-        out.add(mie * (miePhase(g, nu) / henyeyGreenstein(g, nu) / n), w_mie);
+        out.add(mie * (miePhase(g, nu) / henyeyGreenstein(g, nu) / (n)), w_mie);
       }
     }
     return out;

@@ -154,7 +154,7 @@ atmosphere::Parameters atmosphereParameters(const AtmosphereRecipe& r) {
 Generator atmosphereGenerator() {
   Generator g;
   g.name = "atmosphere";
-  g.version = 5;  // 3: the ground's part in the multiple-scattering transfer; 4: iterated orders with the light's moments; 5: the first order from directions crowded at the horizon
+  g.version = 6;  // 3: the ground's part in the multiple-scattering transfer; 4: iterated orders with the light's moments; 5: the first order from directions crowded at the horizon; 6: 256 directions, rows crowded at the ground
   g.summary = "The physical atmosphere's tables (Bruneton 2017, Hillaire 2020): transmittance 256x64, multiple scattering (iterated orders, fluence and angular moments) 6x32x32 and the sky's irradiance 64x16, float RGB EXR per unit solar irradiance.";
   g.params = atmosphereSchema().specs();
   g.outputs = [](const Params&) { return std::vector<std::string>{"transmittance.exr", "multiple_scattering.exr", "irradiance.exr"}; };

@@ -90,9 +90,14 @@ vec3 atmTransmittanceToSun(float r, float mu_s) {
   return visible <= 0.0 ? vec3(0.0) : atmTransmittanceToTop(r, max(mu_s, cos_h)) * visible;
 }
 
+// The (sun, altitude) tables' u and v (sunCoordinate, altitudeCoordinate): rows crowded toward the
+// ground.
+float atmSunCoordinate(float mu_s) { return clamp(mu_s * 0.5 + 0.5, 0.0, 1.0); }
+float atmAltitudeCoordinate(float r) { return sqrt(clamp((r - atm_bottom) / (atm_top - atm_bottom), 0.0, 1.0)); }
+
 // The sky's irradiance table (per unit solar irradiance) at radius r, the sun at zenith cosine mu_s.
 vec3 atmIrradiance(float r, float mu_s) {
-  vec2 uv = vec2(clamp(mu_s * 0.5 + 0.5, 0.0, 1.0), clamp((r - atm_bottom) / (atm_top - atm_bottom), 0.0, 1.0));
+  vec2 uv = vec2(atmSunCoordinate(mu_s), atmAltitudeCoordinate(r));
   return atmFromLog(texture(atm_irradiance, atmUv(uv, textureSize(atm_irradiance, 0), 0, 1)).rgb);
 }
 
@@ -114,7 +119,7 @@ vec3 atmInscattered(vec3 y, vec3 sun, vec3 view, AtmMedium m) {
   float v_up = dot(view, up), v_sun = dot(view, toward_sun);
   float v_across = max(0.0, 1.0 - v_up * v_up - v_sun * v_sun);
   ivec2 size = textureSize(atm_scattering, 0);
-  vec2 x = vec2(mu_s * 0.5 + 0.5, (r - atm_bottom) / (atm_top - atm_bottom));
+  vec2 x = vec2(atmSunCoordinate(mu_s), atmAltitudeCoordinate(r));
   vec3 plane[6];
   for (int k = 0; k < 6; ++k) plane[k] = texture(atm_scattering, atmUv(x, size, k, 6)).rgb;
   vec3 psi = atmFromLog(plane[0]);

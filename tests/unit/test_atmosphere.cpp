@@ -4,7 +4,6 @@
 #include <cmath>
 #include <array>
 #include <cstdio>
-#include <map>
 #include <random>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
@@ -211,14 +210,21 @@ TEST(AtmosphereSky, SingleScatteringAgreesWithBruteForce) {
 // - the sun's light at any point through a table of optical depths to the top over (altitude,
 //   mu) filled by BruteForce's quadrature (rows quadratic in altitude, 2048 columns uniform in mu,
 //   interpolated in optical depth), with a hard Earth shadow: a point sun;
-// - order 2 by nested quadrature: along the view ray, the light scattered once arriving from
-//   directions drawn by stratified inverse-CDF sampling of each phase function (Henyey-Greenstein
-//   reweighted to Cornette-Shanks for Mie, uniform for Rayleigh), each a marched single-scattering
-//   ray that ends at the top or on the sunlit Lambertian ground;
-// - orders 3 and up by Monte Carlo: paths from the same view points, free flights by delta
-//   tracking against a constant majorant, scattering from the true phase functions (the tables
-//   assume isotropic phase beyond order 2), Lambertian bounces, the sun's light at every vertex
-//   after the path's first.
+// - the light scattered once toward a point from a direction: marched over the stretches between
+//   the point, the Earth's shadow's edges (found exactly: the cylinder behind the planet) and the
+//   ray's end, so that the thin sunlit layer of twilight falls on no step's edge;
+// - order 2 by nested quadrature: along the view ray, that light arriving from directions drawn by
+//   stratified inverse-CDF sampling of Henyey-Greenstein about the view (reweighted to
+//   Cornette-Shanks) for Mie, and on cells about the zenith crowded toward the horizon (cos theta =
+//   t^3), where twilight's light comes from, for Rayleigh;
+// - orders 3 and up by Monte Carlo: paths from points along the view ray whose first directions are
+//   stratified over the phase functions, free flights by delta tracking against a constant
+//   majorant, scattering from the true phase functions, Lambertian bounces, and at every vertex
+//   after the first the light scattered once along the path's next direction, marched (the
+//   expectation of the sun's light at the next collision).
+// Refining it (twice the directions or the steps of order 2, twice the points along the view)
+// moves its sky by under 1% at every sun elevation, -12 degrees included; orders >= 3 carry the
+// Monte Carlo's noise: with 4096 paths a point, two seeds give mean errors 1.75 and 1.81% at -6.
 // One colour channel at a time.
 struct SunDepth {
   const BruteForce& b;
@@ -254,6 +260,8 @@ struct Reference {
   const SunDepth& sun_depth;
   int channel;
   std::mt19937_64 rng;
+  int side = 12, march = 24;  // order 2's directions (side^2 for Mie, 4 side^2 for Rayleigh) and steps a ray
+  int later_points = 16, later_march = 24;  // orders >= 3: points along the view, steps a ray
   static constexpr double kPi = 3.14159265358979323846;
   double uniform() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
   double altitude(const glm::dvec3& x) const { return glm::length(x) - b.p.bottom_radius; }
@@ -281,21 +289,57 @@ struct Reference {
     const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
     return glm::normalize(d * cos_theta + (a * std::cos(phi) + c * std::sin(phi)) * sin_theta);
   }
-  // The light scattered once (and the sunlit ground's) reaching x from direction d, marched.
+  // The stretch [from, to] of x + t d in the Earth's shadow (behind the planet, within the cylinder of
+  // radius R along the sun), or from >= to when there is none.
+  void shadowed(const glm::dvec3& x, const glm::dvec3& d, const glm::dvec3& sun, double& from, double& to) const {
+    const glm::dvec3 xp = x - sun * glm::dot(x, sun), dp = d - sun * glm::dot(d, sun);
+    const double qa = glm::dot(dp, dp), qb = glm::dot(xp, dp), qc = glm::dot(xp, xp) - b.p.bottom_radius * b.p.bottom_radius;
+    from = 1.0, to = 0.0;
+    const double disc = qb * qb - qa * qc;
+    if (qa < 1e-18 ? qc >= 0.0 : disc <= 0.0) return;
+    double lo = qa < 1e-18 ? -1e30 : (-qb - std::sqrt(disc)) / qa, hi = qa < 1e-18 ? 1e30 : (-qb + std::sqrt(disc)) / qa;
+    // ... and on the night side: x.sun + t d.sun < 0.
+    const double xs = glm::dot(x, sun), ds = glm::dot(d, sun);
+    if (std::abs(ds) < 1e-18) {
+      if (xs >= 0.0) return;
+    } else if (ds > 0.0) {
+      hi = std::min(hi, -xs / ds);
+    } else {
+      lo = std::max(lo, -xs / ds);
+    }
+    from = lo;
+    to = hi;
+  }
+  // The light scattered once (and the sunlit ground's) reaching x from direction d, marched: n
+  // steps over each stretch between x, the Earth's shadow's edges and the ray's end (the shadow's
+  // edge is sharp: a point sun), squared spacing from x, uniform beyond.
   double singleScattered(const glm::dvec3& x, const glm::dvec3& d, const glm::dvec3& sun, int n) const {
     bool ground = false;
     const double length = exitDistance(x, d, ground);
     const double nu = glm::dot(d, sun), g = b.p.mie_g;
+    double a = 0.0, e = 0.0;
+    shadowed(x, d, sun, a, e);
+    std::vector<double> cuts{0.0};
+    for (double c : {a, e}) {
+      if (a < e && c > 0.0 && c < length) cuts.push_back(c);
+    }
+    cuts.push_back(length);
     double sum = 0.0, depth = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double s0 = static_cast<double>(i) / n, s1 = static_cast<double>(i + 1) / n;
-      const double t0 = length * s0 * s0, t1 = length * s1 * s1;
-      const glm::dvec3 y = x + d * (0.5 * (t0 + t1));
-      const double sigma = sigmaT(y), step = t1 - t0;
-      // The segment's scattering against its own extinction: integral of exp(-tau) over it.
-      const double through = sigma * step > 1e-9 ? (1.0 - std::exp(-sigma * step)) / sigma : step;
-      sum += std::exp(-depth) * through * (rayleigh(y) * rayleighPhase(nu) + mie(y) * miePhase(g, nu)) * sunLight(y, sun);
-      depth += sigma * step;
+    for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double u = cuts[k], w = cuts[k + 1];
+      const bool dark = a < e && 0.5 * (u + w) > a && 0.5 * (u + w) < e;
+      for (int i = 0; i < n; ++i) {
+        const double s0 = static_cast<double>(i) / n, s1 = static_cast<double>(i + 1) / n;
+        const double t0 = k == 0 ? u + (w - u) * s0 * s0 : u + (w - u) * s0, t1 = k == 0 ? u + (w - u) * s1 * s1 : u + (w - u) * s1;
+        const glm::dvec3 y = x + d * (0.5 * (t0 + t1));
+        const double sigma = sigmaT(y), step = t1 - t0;
+        if (!dark) {
+          // The segment's scattering against its own extinction: integral of exp(-tau) over it.
+          const double through = sigma * step > 1e-9 ? (1.0 - std::exp(-sigma * step)) / sigma : step;
+          sum += std::exp(-depth) * through * (rayleigh(y) * rayleighPhase(nu) + mie(y) * miePhase(g, nu)) * sunLight(y, sun);
+        }
+        depth += sigma * step;
+      }
     }
     if (ground) {
       const glm::dvec3 y = x + d * length, n_ground = glm::normalize(y);
@@ -305,29 +349,39 @@ struct Reference {
     return sum;
   }
   // Order 2 at y seen along `view`: the scattering coefficients times each phase function's
-  // stratified average of the single-scattered light.
+  // average of the single-scattered light: Mie's from directions about the view by stratified
+  // inverse-CDF sampling of Henyey-Greenstein (reweighted to Cornette-Shanks), Rayleigh's from
+  // directions about the zenith on cells crowded toward the horizon (cos theta = t^3), where the
+  // light scattered once is brightest at twilight, `side` x 2 side of them.
   double secondOrder(const glm::dvec3& y, const glm::dvec3& view, const glm::dvec3& sun) const {
-    const int n_cos = 12, n_phi = 12, march = 24;
     const double g = b.p.mie_g;
+    const glm::dvec3 up = glm::normalize(y);
     double mie_light = 0.0, rayleigh_light = 0.0;
-    for (int i = 0; i < n_cos; ++i) {
-      for (int j = 0; j < n_phi; ++j) {
-        const double xi = (i + 0.5) / n_cos, phi = 2.0 * kPi * (j + 0.5) / n_phi;
+    for (int i = 0; i < side; ++i) {
+      for (int j = 0; j < side; ++j) {
+        const double xi = (i + 0.5) / side, phi = 2.0 * kPi * (j + 0.5) / side;
         const double c_mie = hgCosine(g, xi);
         mie_light += miePhase(g, c_mie) / hgPhase(g, c_mie) * singleScattered(y, around(view, c_mie, phi), sun, march);
-        const double c_rayleigh = 1.0 - 2.0 * xi;
-        rayleigh_light += rayleighPhase(c_rayleigh) * 4.0 * kPi * singleScattered(y, around(view, c_rayleigh, phi), sun, march);
       }
     }
-    const double n = n_cos * n_phi;
-    return mie(y) * mie_light / n + rayleigh(y) * rayleigh_light / n;
+    for (int i = 0; i < 2 * side; ++i) {
+      const double t = -1.0 + 2.0 * (i + 0.5) / (2 * side), mu = t * t * t, d_mu = 3.0 * t * t * 2.0 / (2 * side);
+      for (int j = 0; j < 2 * side; ++j) {
+        const glm::dvec3 w = around(up, mu, 2.0 * kPi * (j + 0.5) / (2 * side));
+        rayleigh_light += rayleighPhase(glm::dot(view, w)) * d_mu * (2.0 * kPi / (2 * side)) * singleScattered(y, w, sun, march);
+      }
+    }
+    return mie(y) * mie_light / (side * side) + rayleigh(y) * rayleigh_light;
   }
-  // A path from x along d; the sun's light at every vertex after the first: orders >= 2 of the
-  // light reaching x from d, by Monte Carlo.
+  // A path from x along d: orders >= 3 of the light reaching x from d, by Monte Carlo (free
+  // flights by delta tracking, the true phase functions, Lambertian bounces), with the light
+  // scattered once toward each vertex after the first marched along the path's next direction
+  // (singleScattered: the expectation of the sun's light at the next collision, or on the ground).
   double laterOrders(glm::dvec3 x, glm::dvec3 d, const glm::dvec3& sun) {
-    const double g = b.p.mie_g, m = b.p.rayleigh_scattering[channel] + b.p.mie_extinction + b.p.ozone_absorption[channel];
+    const double m = b.p.rayleigh_scattering[channel] + b.p.mie_extinction + b.p.ozone_absorption[channel];
     double weight = 1.0, sum = 0.0;
     for (int vertex = 0; vertex < 200; ++vertex) {
+      if (vertex > 0) sum += weight * singleScattered(x, d, sun, later_march);
       bool ground = false;
       const double length = exitDistance(x, d, ground);
       double t = 0.0;
@@ -339,16 +393,13 @@ struct Reference {
       }
       if (collided) {
         x += d * t;
-        const double sr = rayleigh(x), sm = mie(x), nu = glm::dot(d, sun);
+        const double sr = rayleigh(x), sm = mie(x);
         weight *= (sr + sm) / sigmaT(x);  // absorption by aerosols and ozone
-        if (vertex > 0) sum += weight * (sr * rayleighPhase(nu) + sm * miePhase(g, nu)) / (sr + sm) * sunLight(x, sun);
         d = scatter(d, weight, sr, sm);
       } else if (ground) {
         x += d * length;
         const glm::dvec3 n = glm::normalize(x);
         x += n * 1e-3;
-        const double cos_sun = glm::dot(n, sun);
-        if (vertex > 0 && cos_sun > 0.0) sum += weight * b.p.ground_albedo / kPi * cos_sun * sunLight(x, sun);
         weight *= b.p.ground_albedo;
         d = around(n, std::sqrt(uniform()), 2.0 * kPi * uniform());  // cosine-weighted
       } else {
@@ -361,41 +412,55 @@ struct Reference {
     }
     return sum;
   }
-  glm::dvec3 scatter(const glm::dvec3& d, double& weight, double sr, double sm) {
-    const double g = b.p.mie_g;
-    if (uniform() * (sr + sm) < sm) {
-      const double c = hgCosine(g, uniform());
+  // A new direction from d by the phase functions (Mie's by Henyey-Greenstein, reweighted), the
+  // weight times phase / pdf; u picks the constituent and the cosine, v the azimuth.
+  glm::dvec3 scatter(const glm::dvec3& d, double& weight, double sr, double sm, double u, double v) {
+    const double g = b.p.mie_g, share = sm / (sr + sm);
+    if (u < share) {
+      const double c = hgCosine(g, u / share);
       weight *= miePhase(g, c) / hgPhase(g, c);
-      return around(d, c, 2.0 * kPi * uniform());
+      return around(d, c, 2.0 * kPi * v);
     }
-    const double c = 1.0 - 2.0 * uniform();
+    const double c = 1.0 - 2.0 * (u - share) / (1.0 - share);
     weight *= rayleighPhase(c) * 4.0 * kPi;
-    return around(d, c, 2.0 * kPi * uniform());
+    return around(d, c, 2.0 * kPi * v);
   }
-  // Orders 2 and up seen from x along the view, on `points` quadrature points along the view ray.
-  void higherOrders(const glm::dvec3& x, const glm::dvec3& view, const glm::dvec3& sun, int points, int paths, double& second,
-                    double& later) {
+  glm::dvec3 scatter(const glm::dvec3& d, double& weight, double sr, double sm) { return scatter(d, weight, sr, sm, uniform(), uniform()); }
+  // f(y, weight) at `points` quadrature points y along the view ray from x (squared spacing),
+  // weight the segment's integral of the transmittance from x.
+  template <typename F>
+  void alongView(const glm::dvec3& x, const glm::dvec3& view, int points, F f) const {
     bool ground = false;
     const double length = exitDistance(x, view, ground);
     double depth = 0.0;
-    second = later = 0.0;
     for (int i = 0; i < points; ++i) {
       const double s0 = static_cast<double>(i) / points, s1 = static_cast<double>(i + 1) / points;
       const double t0 = length * s0 * s0, t1 = length * s1 * s1;
       const glm::dvec3 y = x + view * (0.5 * (t0 + t1));
       const double sigma = sigmaT(y), step = t1 - t0;
-      const double through = std::exp(-depth) * (sigma * step > 1e-9 ? (1.0 - std::exp(-sigma * step)) / sigma : step);
+      f(y, std::exp(-depth) * (sigma * step > 1e-9 ? (1.0 - std::exp(-sigma * step)) / sigma : step));
       depth += sigma * step;
-      second += through * secondOrder(y, view, sun);
+    }
+  }
+  // Orders 2 and up seen from x along the view: order 2 on `points` points along the view ray,
+  // orders >= 3 on `later_points`, with `paths` paths from each whose first directions are
+  // stratified over the phase functions (a side x side grid of jittered cells).
+  void higherOrders(const glm::dvec3& x, const glm::dvec3& view, const glm::dvec3& sun, int points, int paths, double& second,
+                    double& later) {
+    second = later = 0.0;
+    alongView(x, view, points, [&](const glm::dvec3& y, double through) { second += through * secondOrder(y, view, sun); });
+    const int cells = std::max(1, static_cast<int>(std::lround(std::sqrt(paths))));
+    alongView(x, view, later_points, [&](const glm::dvec3& y, double through) {
       const double sr = rayleigh(y), sm = mie(y);
       double light = 0.0;
-      for (int k = 0; k < paths; ++k) {
+      for (int k = 0; k < cells * cells; ++k) {
         double weight = 1.0;
-        const glm::dvec3 d = scatter(view, weight, sr, sm);
+        const double u = (k % cells + uniform()) / cells, v = (k / cells + uniform()) / cells;
+        const glm::dvec3 d = scatter(view, weight, sr, sm, u, v);
         light += weight * laterOrders(y, d, sun);
       }
-      later += through * (sr + sm) * light / paths;
-    }
+      later += through * (sr + sm) * light / (cells * cells);
+    });
   }
 };
 
@@ -403,14 +468,11 @@ struct Reference {
 // 25 directions (view elevations 3-89 degrees, 0-180 degrees from the sun's azimuth) for each sun
 // elevation. Single scattering must agree within 1% (the light-weighted error) at every elevation,
 // twilight included. The total: issue 13 asks for a 2% mean error; dusk's multiple scattering
-// (iterated orders with the light's angular moments, tables.h) meets it with the sun at 60, 30 and
-// 10 degrees (1.7, 1.6, 1.7%) and misses it at 2 and -2 degrees (2.3, 3.9%), where the light of
-// orders >= 2 summed over the 75 values agrees within 4% and the reference's own quadrature moves
-// by 2-5% when refined. In the Earth's shadow (-6, -12 degrees) the reference is not converged: its
-// order-2 quadrature about the view direction samples the thin sunlit layer poorly, and doubling
-// its directions or its points along the view moves its sky by 5-40% per view elevation; at -6
-// only the summed light of orders >= 2 is checked (within 15%), -12 is printed only. The bounds
-// are today's errors with a margin, so that a change that makes them worse fails.
+// (iterated orders with the light's angular moments, tables.h) gives 0.37, 0.32, 0.38, 0.76, 1.45
+// and 1.81% with the sun at 60, 30, 10, 2, -2 and -6 degrees, and misses it at -12 degrees (4.8%;
+// with the table's first version, 64 directions and rows uniform in altitude, 17.6%: its order 2
+// alone was 0.84-1.12x the reference's). The -12 degree bound is today's error with a margin, so
+// that a change that makes it worse fails.
 TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
   Parameters p;
   const Table t = computeTransmittance(p, 2);
@@ -436,7 +498,8 @@ TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
       v.got_single = skyRadiance(p, t, ScatteringTable{}, r, view.y, sun.y, glm::dot(view, sun))[c];
       v.single = brute.radiance(r, view, sun)[c];
       Reference ref{brute, sun_depth, c, std::mt19937_64(k + 1)};
-      ref.higherOrders(glm::dvec3(0.0, r, 0.0), view, sun, 16, 24, v.second, v.later);
+      // Orders >= 3 are a larger and noisier share deeper in twilight: more paths there.
+      ref.higherOrders(glm::dvec3(0.0, r, 0.0), view, sun, 16, elevation < -10.0 ? 16384 : elevation < 0.0 ? 4096 : 1024, v.second, v.later);
     });
     double error = 0.0, second = 0.0, later = 0.0, single_error = 0.0, single_sum = 0.0, ms_got = 0.0, ms_want = 0.0;
     for (const Value& v : values) {
@@ -455,15 +518,7 @@ TEST(AtmosphereSky, AllOrdersAgainstAnIndependentIntegration) {
                 elevation, 100.0 * error / n, values.size(), 100.0 * second / n, 100.0 * later / n, 100.0 * single_error / single_sum,
                 ms_got / ms_want);
     EXPECT_LT(single_error / single_sum, 0.01) << "sun at " << elevation;
-    const std::map<double, double> bound{{60.0, 0.02}, {30.0, 0.02}, {10.0, 0.02}, {2.0, 0.028}, {-2.0, 0.05}};
-    if (bound.count(elevation)) {
-      EXPECT_LT(error / n, bound.at(elevation)) << "sun at " << elevation;
-    }
-    // In the Earth's shadow, where the reference's directions are not converged, the light of
-    // orders >= 2 over all 75 values only.
-    if (elevation == -6.0) {
-      EXPECT_NEAR(ms_got / ms_want, 1.0, 0.15) << "sun at -6";
-    }
+    EXPECT_LT(error / n, elevation == -12.0 ? 0.065 : 0.02) << "sun at " << elevation;
   }
 }
 

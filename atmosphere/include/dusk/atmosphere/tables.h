@@ -9,8 +9,8 @@
 // - multiple scattering, 32x32: the light of every order that reaches a point (there to be
 //   scattered once more toward the viewer: orders >= 2 of what the viewer sees), per unit solar
 //   irradiance, as Hillaire's Psi_ms (section 5.5: u = mu_s * 0.5 + 0.5, the sun's zenith cosine;
-//   v = altitude / atmosphere height) but with its orders iterated instead of summed as Hillaire's
-//   geometric series, and with the light's angular shape: besides the fluence, its first and second
+//   his v = altitude / atmosphere height, here its square root, rows crowded at the ground) but
+//   with its orders iterated instead of summed as Hillaire's geometric series, and with the light's angular shape: besides the fluence, its first and second
 //   angular moments (five numbers, by symmetry about the sun's vertical), so that the last
 //   scattering toward the viewer applies the Rayleigh phase exactly and the Mie phase to its second
 //   Legendre term, where Hillaire assumes an isotropic phase (ScatteringTable below).
@@ -43,6 +43,14 @@ struct Table {
   void cacheLogs();
   std::vector<glm::dvec3> log_texels;
 };
+
+// The (sun, altitude) tables' u: mu_s * 0.5 + 0.5 (Hillaire's; a mapping crowded toward the
+// horizon, sign(mu_s) sqrt(|mu_s|), was tried: better at sunset, worse in twilight).
+double sunCoordinate(double mu_s);
+// The (sun, altitude) tables' v: the square root of the altitude over the atmosphere's height, so
+// that rows crowd toward the ground, where the sun's light changes fastest with height at sunset
+// and in twilight (32 rows: 100 m apart at the ground, 6 km at the top).
+double altitudeCoordinate(const Parameters& p, double r);
 
 // Unit range [0, 1] <-> texture coordinates of texel centres (and back) for a size of n texels.
 double textureCoordFromUnitRange(double x, int n);
@@ -103,9 +111,11 @@ glm::dvec3 transmittanceToSun(const Parameters& p, const Table& transmittance, d
 // functions; Mie's lobe from directions drawn about the sun) and reflected once by the sunlit
 // ground, then `orders` - 1 more orders, each scattered with the phase functions applied to the
 // previous order's moments and reflected by the ground, and the rest as the geometric series of the
-// last two orders' ratio; `directions` per point on the sphere (a square number), `steps` per ray.
+// last two orders' ratio; `directions` per point on the sphere (a square number: in twilight the
+// light comes from the thin sunlit layer near the horizon, which 64 directions saw 10% dim at -12
+// degrees), `steps` per ray.
 ScatteringTable computeMultipleScattering(const Parameters& p, const Table& transmittance, int jobs, int size = kMultipleScatteringSize,
-                                          int directions = 64, int steps = 20, int orders = 5);
+                                          int directions = 256, int steps = 20, int orders = 5);
 // Psi_ms at (r, mu_s): the fluence over 4 pi.
 glm::dvec3 multipleScattering(const Parameters& p, const ScatteringTable& ms, double r, double mu_s);
 
@@ -113,7 +123,7 @@ glm::dvec3 multipleScattering(const Parameters& p, const ScatteringTable& ms, do
 // irradiance): the cosine-weighted integral of skyRadiance over the upper hemisphere at radius r
 // with the sun at zenith cosine mu_s, on `zenith` x `azimuth` midpoint cells (the sun's direct
 // light is not included: it is the transmittance to the sun times mu_s). The table is 64x16:
-// u = mu_s * 0.5 + 0.5, v = altitude / atmosphere height.
+// u = mu_s * 0.5 + 0.5, v = sqrt(altitude / atmosphere height) (sunCoordinate, altitudeCoordinate).
 glm::dvec3 skyIrradiance(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, double r, double mu_s, int zenith = 16,
                          int azimuth = 16);
 Table computeIrradiance(const Parameters& p, const Table& transmittance, const ScatteringTable& ms, int jobs, int width = kIrradianceWidth,
