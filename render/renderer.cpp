@@ -332,6 +332,9 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
   if (samples > 1 && !g.accumulation) g.accumulation = std::make_unique<gl::Framebuffer>(context_, s.width, s.height, GL_RGBA32F, false);
   std::vector<float> depth;
   const std::vector<sequence::FrameSample> schedule = sequence::frameSamples(samples, s.shutter, s.lens);
+  // The exposure first, while the GL threads are idle (metered after the passes, it shared the
+  // cores with llvmpipe's rasterisers finishing them, and cost 3x its own time).
+  const std::optional<double> ev100 = frameEv100(frame);
   if (atmosphere_) prepareAerialPerspective(sampleView(frame, 0, schedule[0]));
   for (int sample = 0; sample < samples; ++sample) {
     if (on_sample) on_sample(sample);
@@ -351,7 +354,6 @@ RenderedFrame Renderer::render(int frame, int samples, const std::function<void(
     clock.addTo(timing_);
   }
   RenderedFrame out;
-  const std::optional<double> ev100 = frameEv100(frame);
   out.exposure_scale = static_cast<float>(ev100 ? exposureScale(*ev100) : std::exp2(s.exposure.stops));
   if (g.display) {
     g.display->set("exposure_scale", out.exposure_scale);
