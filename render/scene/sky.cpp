@@ -23,7 +23,7 @@ namespace {
 constexpr double kLimbDarkening = 0.6;  // the sun's linear limb darkening (as sky_environment's)
 // The frame's sky-view table: 32 azimuths (5.6 degrees apart: the Mie phase, applied per pixel,
 // carries the sharp part) by 48 rows a half (crowded at the horizon), 20 steps a ray (under 0.5% from
-// the brute-force single scattering, test_atmosphere.cpp); made on the GPU (about 1 ms on llvmpipe).
+// the brute-force single scattering, test_atmosphere.cpp); made on the GPU (about 8 ms on llvmpipe).
 constexpr int kViewWidth = 32, kViewHeight = 48, kViewSteps = 20;
 
 // The sky-view table as the shader reads it (AtmosphereGpu::skyView): two RGBA textures, the half

@@ -3,8 +3,10 @@
 // (shaders/sky_view.comp, as atmosphere::computeSkyView) and the aerial perspective's volume
 // (shaders/aerial.comp, as atmosphere::computeAerialPerspective). The CPU versions stay the
 // reference (tests/unit/test_atmosphere_gpu.cpp holds the two together) and serve the bake's sky
-// HDRIs and the exposure meter; on the GPU the frame's tables cost about a millisecond instead of
-// 15 ms of CPU on llvmpipe.
+// HDRIs and the exposure meter. On llvmpipe the GPU's tables cost about what the CPU's did (the
+// sky-view 8 ms against 10.7, the aerial perspective 4.6 ms against 3.8, at 1280x720 on 2 cores);
+// on a real GPU they are a few thousand short rays (not measured here), and the frame's light
+// stays on the GPU.
 #pragma once
 
 #include <filesystem>
