@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dusk/atmosphere/aerial_perspective.h"
@@ -55,8 +56,11 @@ struct Errors {
   double mean() const { return n ? sum / n : 0.0; }
 };
 
-TEST(AtmosphereGpu, SkyViewMatchesTheCpu) {
-  auto ctx = gl::GlContext::create(gl::GlBackend::kOsmesa);
+// Both backends: OSMesa (the default) and EGL (the second, the one a GPU machine runs).
+class GpuAtmosphere : public ::testing::TestWithParam<gl::GlBackend> {};
+
+TEST_P(GpuAtmosphere, SkyViewMatchesTheCpu) {
+  auto ctx = gl::GlContext::create(GetParam());
   const auto tables = defaultTables();
   const atm::Parameters& p = tables->parameters;
   const AtmosphereGpu gpu(*ctx, tables, {});
@@ -103,8 +107,8 @@ TEST(AtmosphereGpu, SkyViewMatchesTheCpu) {
   }
 }
 
-TEST(AtmosphereGpu, AerialPerspectiveMatchesTheCpu) {
-  auto ctx = gl::GlContext::create(gl::GlBackend::kOsmesa);
+TEST_P(GpuAtmosphere, AerialPerspectiveMatchesTheCpu) {
+  auto ctx = gl::GlContext::create(GetParam());
   const auto tables = defaultTables();
   const AtmosphereGpu gpu(*ctx, tables, {});
   constexpr int w = 8, h = 4, depth = 32;
@@ -143,6 +147,9 @@ TEST(AtmosphereGpu, AerialPerspectiveMatchesTheCpu) {
     EXPECT_LT(through.worst, 5e-4) << elevation;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, GpuAtmosphere, ::testing::Values(gl::GlBackend::kOsmesa, gl::GlBackend::kEgl),
+                         [](const auto& p) { return std::string(gl::glBackendName(p.param)); });
 
 }  // namespace
 }  // namespace dusk::scene
