@@ -372,7 +372,7 @@ ScatteringTable computeMultipleScattering(const Parameters& p, const Table& tran
         march(p, r, w_mie, sun, steps, [&](const Medium& m, const glm::dvec3& weight, const glm::dvec3&, double r_y, double mu_s_y) {
           mie += weight * m.mie * transmittanceToSun(p, transmittance, r_y, mu_s_y);
         });
-        out.add(mie * (miePhase(g, nu) / henyeyGreenstein(g, nu) / (n)), w_mie);
+        out.add(mie * (miePhase(g, nu) / henyeyGreenstein(g, nu) / n), w_mie);
       }
     }
     return out;

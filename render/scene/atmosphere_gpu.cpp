@@ -9,20 +9,6 @@
 namespace dusk::scene {
 namespace {
 
-// The tables' units while a compute program runs (the passes' samplers use theirs only when drawing).
-constexpr int kTransmittanceUnit = unit::kAtmosphereTransmittance, kScatteringUnit = unit::kAtmosphereScattering,
-              kIrradianceUnit = unit::kAtmosphereIrradiance, kDirectionsUnit = unit::kAtmosphereDirections;
-
-gl::Texture tableTexture(const gl::GlApi& gl, int width, int height, const std::vector<float>& rgba) {
-  gl::Texture t = gl::createTexture(gl, GL_TEXTURE_2D);
-  gl.TextureStorage2D(t.id(), 1, GL_RGBA32F, width, height);
-  gl.TextureSubImage2D(t.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) gl.TextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
-  gl.TextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.TextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  return t;
-}
-
 // A table's texels as RGBA, or their logarithms (the tables sampled in the logarithm).
 std::vector<float> rgbaOf(const atmosphere::Table& t, bool logs) {
   std::vector<float> out;
@@ -34,6 +20,7 @@ std::vector<float> rgbaOf(const atmosphere::Table& t, bool logs) {
   return out;
 }
 
+// An RGBA32F texture, bilinear, clamped (2D, or 3D with depth > 1).
 gl::Texture storage(const gl::GlApi& gl, GLenum target, int width, int height, int depth) {
   gl::Texture t = gl::createTexture(gl, target);
   if (target == GL_TEXTURE_3D) {
@@ -45,6 +32,12 @@ gl::Texture storage(const gl::GlApi& gl, GLenum target, int width, int height, i
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) gl.TextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
   gl.TextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.TextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return t;
+}
+
+gl::Texture tableTexture(const gl::GlApi& gl, int width, int height, const std::vector<float>& rgba) {
+  gl::Texture t = storage(gl, GL_TEXTURE_2D, width, height, 1);
+  gl.TextureSubImage2D(t.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
   return t;
 }
 
@@ -63,9 +56,9 @@ void setParameters(const gl::Program& program, const atmosphere::Tables& tables)
       .set("atm_ground_albedo", p.ground_albedo)
       .set("atm_sun_radius", p.sun_angular_radius)
       .set("atm_mie_legendre", glm::vec2(glm::dvec2(tables.multiple_scattering.mie_chi1, tables.multiple_scattering.mie_chi2)))
-      .set("atm_transmittance", kTransmittanceUnit)
-      .set("atm_scattering", kScatteringUnit)
-      .set("atm_irradiance", kIrradianceUnit);
+      .set("atm_transmittance", unit::kAtmosphereTransmittance)
+      .set("atm_scattering", unit::kAtmosphereScattering)
+      .set("atm_irradiance", unit::kAtmosphereIrradiance);
 }
 
 }  // namespace
@@ -90,8 +83,14 @@ AtmosphereGpu::AtmosphereGpu(const gl::GlContext& context, std::shared_ptr<const
   scattering_ = tableTexture(gl_, 6 * w, h, planes);
   setParameters(sky_view_, t);
   setParameters(aerial_, t);
-  aerial_.set("aerial_directions", kDirectionsUnit);
+  aerial_.set("aerial_directions", unit::kAtmosphereDirections);
   context.check("atmosphere tables");
+}
+
+void AtmosphereGpu::bindTables() const {
+  gl_.BindTextureUnit(unit::kAtmosphereTransmittance, transmittance_.id());
+  gl_.BindTextureUnit(unit::kAtmosphereScattering, scattering_.id());
+  gl_.BindTextureUnit(unit::kAtmosphereIrradiance, irradiance_.id());
 }
 
 void AtmosphereGpu::skyView(double r, double mu_s, int width, int height, int steps, bool ground_lit_by_sky, gl::Texture& light,
@@ -101,9 +100,7 @@ void AtmosphereGpu::skyView(double r, double mu_s, int width, int height, int st
   gl_.UseProgram(sky_view_.id());
   sky_view_.set("view_radius", r).set("view_sun_mu", mu_s).set("view_illuminance", atmosphere::kSolarIlluminance).set("view_steps", steps).set("ground_lit_by_sky", ground_lit_by_sky ? 1 : 0);
   gl_.ProgramUniform2i(sky_view_.id(), sky_view_.uniform("view_size"), width, height);
-  gl_.BindTextureUnit(kTransmittanceUnit, transmittance_.id());
-  gl_.BindTextureUnit(kScatteringUnit, scattering_.id());
-  gl_.BindTextureUnit(kIrradianceUnit, irradiance_.id());
+  bindTables();
   gl_.BindImageTexture(0, light.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   gl_.BindImageTexture(1, mie.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   gl_.DispatchCompute(static_cast<GLuint>((width + 7) / 8), static_cast<GLuint>((2 * height + 7) / 8), 1);
@@ -128,10 +125,8 @@ void AtmosphereGpu::aerialPerspective(const glm::dvec3& camera, const std::vecto
       .set("aerial_sun", glm::vec3(sun))
       .set("aerial_reach", reach)
       .set("aerial_illuminance", atmosphere::kSolarIlluminance);
-  gl_.BindTextureUnit(kTransmittanceUnit, transmittance_.id());
-  gl_.BindTextureUnit(kScatteringUnit, scattering_.id());
-  gl_.BindTextureUnit(kIrradianceUnit, irradiance_.id());
-  gl_.BindTextureUnit(kDirectionsUnit, directions_.id());
+  bindTables();
+  gl_.BindTextureUnit(unit::kAtmosphereDirections, directions_.id());
   gl_.BindImageTexture(0, inscatter.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   gl_.BindImageTexture(1, transmittance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   gl_.DispatchCompute(static_cast<GLuint>((width + 7) / 8), static_cast<GLuint>((height + 7) / 8), 1);

@@ -7,8 +7,9 @@
 // 2020); the model and its references are in docs/atmosphere.md.
 //
 // Lengths are metres, as on the CPU. The tables are sampled bilinearly between texel centres, as
-// the CPU's Table::sample and Table::sampleLog (the logarithms' table). Where float loses what double keeps (r^2 - R^2 at the ground, 1 - exp(-x) for a thin
-// segment) the expressions are rearranged.
+// the CPU's Table::sample and Table::sampleLog (the logarithms' table). Where float loses what
+// double keeps (r^2 - R^2 at the ground, 1 - exp(-x) for a thin segment) the expressions are
+// rearranged.
 const float ATM_PI = 3.14159265358979;
 
 uniform float atm_bottom;           // m, the ground's radius

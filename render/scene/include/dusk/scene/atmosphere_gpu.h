@@ -30,18 +30,19 @@ class AtmosphereGpu {
   const atmosphere::Tables& tables() const { return *tables_; }
 
   // The sky-view table at radius r with the sun at zenith cosine mu_s into `light` and `mie`
-  // (RGBA16F, cd/m2, width x 2 height; made when empty): sky.cpp's packing, computeSkyView's layout.
+  // (RGBA32F, cd/m2, width x 2 height; made when empty): sky.cpp's packing, computeSkyView's layout.
   void skyView(double r, double mu_s, int width, int height, int steps, bool ground_lit_by_sky, gl::Texture& light, gl::Texture& mie) const;
 
   // The aerial perspective from `camera` (world, the sea level at y = 0) along the columns'
   // `directions` (width x height, row-major) into `inscatter` (cd/m2) and `transmittance`
-  // (RGBA16F 3D textures width x height x depth; made when empty).
+  // (RGBA32F 3D textures width x height x depth; made when empty).
   void aerialPerspective(const glm::dvec3& camera, const std::vector<glm::dvec3>& directions, int width, int height, const glm::dvec3& sun,
                          int depth, double reach, gl::Texture& inscatter, gl::Texture& transmittance) const;
 
  private:
   const gl::GlApi& gl_;
   std::shared_ptr<const atmosphere::Tables> tables_;
+  void bindTables() const;
   gl::Texture transmittance_, scattering_, irradiance_;
   gl::Program sky_view_, aerial_;
   mutable gl::Texture directions_;
