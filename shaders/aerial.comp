@@ -3,7 +3,7 @@
 // a froxel column, marched from the camera through the volume's slices (slice k ends at distance
 // D ((k + 1) / n)^2, two segments a slice), the sun's light scattered once and the orders >= 2 of
 // the multiple-scattering table; each slice stores the light in-scattered (cd/m2) and the
-// transmittance from the camera, as half floats (common/aerial.glsl reads them).
+// transmittance from the camera (common/aerial.glsl reads them).
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "common/atmosphere.glsl"
 layout(rgba32f, binding = 0) uniform writeonly image3D aerial_inscatter_image;
@@ -34,7 +34,7 @@ void main() {
       light += throughput * source * atmSegment(m.extinction, dt);
       throughput *= exp(-m.extinction * dt);
     }
-    imageStore(aerial_inscatter_image, ivec3(column, k), vec4(min(aerial_illuminance * light, 65504.0), 1.0));
+    imageStore(aerial_inscatter_image, ivec3(column, k), vec4(aerial_illuminance * light, 1.0));
     imageStore(aerial_transmittance_image, ivec3(column, k), vec4(throughput, 1.0));
     t0 = t1;
   }

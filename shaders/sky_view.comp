@@ -1,6 +1,6 @@
 #version 450 core
 // The frame's sky-view table (dusk/atmosphere/sky_view.h, Hillaire 2020 section 5.3) on the GPU:
-// one invocation a texel, skyLight's march (tables.h) along the texel's view, in cd/m2 (half floats), packed as the sky
+// one invocation a texel, skyLight's march (tables.h) along the texel's view, in cd/m2, packed as the sky
 // pass reads it (render/scene/sky.cpp): `sky_light` the multiple scattering and the ground plus
 // the Rayleigh single scattering with its phase, alpha the luminance of the transmittance along the
 // view; `sky_mie` the Mie single scattering without its phase. Rows 0..h-1 are the half above the
@@ -16,7 +16,6 @@ uniform int view_steps;
 uniform bool ground_lit_by_sky;  // the ground's light: the sun's, and with this the sky's
 uniform float view_illuminance; // lx: the light's scale (per unit solar irradiance to cd/m2)
 
-const float HALF_MAX = 65504.0;
 
 void main() {
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -55,6 +54,6 @@ void main() {
     if (ground_lit_by_sky) light += atmIrradiance(atm_bottom, mu_g);
     rest += transmittance * light * atm_ground_albedo / ATM_PI;
   }
-  imageStore(sky_light, texel, vec4(min(view_illuminance * (rest + rayleigh * atmRayleighPhase(nu)), HALF_MAX), dot(transmittance, vec3(0.2126, 0.7152, 0.0722))));
-  imageStore(sky_mie, texel, vec4(min(view_illuminance * mie, HALF_MAX), 1.0));
+  imageStore(sky_light, texel, vec4(view_illuminance * (rest + rayleigh * atmRayleighPhase(nu)), dot(transmittance, vec3(0.2126, 0.7152, 0.0722))));
+  imageStore(sky_mie, texel, vec4(view_illuminance * mie, 1.0));
 }
