@@ -12,8 +12,8 @@
 //   his v = altitude / atmosphere height, here its square root, rows crowded at the ground) but
 //   with its orders iterated instead of summed as Hillaire's geometric series, and with the
 //   light's angular shape: besides the fluence, its first and second angular moments (five
-//   numbers, by symmetry about the sun's vertical), so that the last scattering toward the viewer applies the Rayleigh phase exactly and the Mie phase to its second
-//   Legendre term, where Hillaire assumes an isotropic phase (ScatteringTable below).
+//   numbers, by symmetry about the sun's vertical), so that the last scattering toward the viewer
+//   applies the Rayleigh phase exactly and the Mie phase to its second Legendre term, where Hillaire assumes an isotropic phase (ScatteringTable below).
 //
 // Texels are sampled at their centres (Bruneton's GetTextureCoordFromUnitRange); values are RGB
 // floats, per unit solar irradiance.
