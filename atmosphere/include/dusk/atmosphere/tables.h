@@ -13,7 +13,8 @@
 //   with its orders iterated instead of summed as Hillaire's geometric series, and with the
 //   light's angular shape: besides the fluence, its first and second angular moments (five
 //   numbers, by symmetry about the sun's vertical), so that the last scattering toward the viewer
-//   applies the Rayleigh phase exactly and the Mie phase to its second Legendre term, where Hillaire assumes an isotropic phase (ScatteringTable below).
+//   applies the Rayleigh phase exactly and the Mie phase to its second Legendre term, where
+//   Hillaire assumes an isotropic phase (ScatteringTable below).
 //
 // Texels are sampled at their centres (Bruneton's GetTextureCoordFromUnitRange); values are RGB
 // floats, per unit solar irradiance.
